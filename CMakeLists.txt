@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(hdrl VERSION 0.1.0 DESCRIPTION "Hyperdimensional reinforcement learning" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HDRL_NATIVE "Compile for the host's best instruction set (-march=native); the default build runs on any x86-64 or aarch64 CPU" OFF)
+option(HDRL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HDRL_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Warnings for our own code only: the dependencies come in as SYSTEM includes.
+add_library(hdrl_warnings INTERFACE)
+target_compile_options(hdrl_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual
+  -Wold-style-cast -Wimplicit-fallthrough)
+
+add_library(hdrl_arch INTERFACE)
+if(HDRL_NATIVE)
+  target_compile_options(hdrl_arch INTERFACE -march=native)
+endif()
+
+add_subdirectory(src)
+
+if(HDRL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HDRL_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

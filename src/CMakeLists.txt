@@ -1,0 +1,12 @@
+# One library per concern; hdrl::hdrl is all of them, for the command line and for embedding.
+add_subdirectory(core)
+add_subdirectory(envs)
+add_subdirectory(hdc)
+add_subdirectory(replay)
+add_subdirectory(agents)
+add_subdirectory(run)
+add_subdirectory(cli)
+
+add_library(hdrl_all INTERFACE)
+target_link_libraries(hdrl_all INTERFACE hdrl_core hdrl_envs hdrl_hdc hdrl_replay hdrl_agents hdrl_run)
+add_library(hdrl::hdrl ALIAS hdrl_all)

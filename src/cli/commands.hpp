@@ -1,0 +1,13 @@
+#pragma once
+
+// Each verb of the hdrl command lives in its own file and registers itself on the app.
+
+#include <CLI/CLI.hpp>
+
+namespace hdrl::cli {
+
+void add_train_command(CLI::App& app);
+void add_rollout_command(CLI::App& app);
+void add_envs_command(CLI::App& app);
+
+}  // namespace hdrl::cli
