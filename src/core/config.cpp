@@ -1,0 +1,330 @@
+#include "hdrl/config.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+
+std::vector<ConfigKey> make_keys() {
+  using Choices = std::vector<std::string_view>;
+  return {
+      {"dim", &Config::dim, "hypervector dimensionality D", Range{1, 1 << 20}},
+      {"ensemble_size", &Config::ensemble_size, "number of sub-models k (1 for QHD)",
+       Range{1, 1024}},
+      {"prior_scale", &Config::prior_scale,
+       "sigma, standard deviation of the fixed prior hypervectors (0 = no prior)", Range{0, kInf}},
+      {"mask_prob", &Config::mask_prob, "p, Bernoulli probability of the bootstrap mask",
+       Range{0, 1, true, false}},
+      {"model_init", &Config::model_init, "initial model hypervectors: N(0,1) entries or zeros",
+       Choices{"normal", "zero"}},
+      {"bias_phase", &Config::bias_phase, "the encoder's fixed random phase offset b ~ U[0, 2pi)",
+       std::monostate{}},
+      {"resample", &Config::resample,
+       "when the acting sub-model is re-drawn: every step (TQHD) or every episode (BQHD)",
+       Choices{"step", "episode"}},
+      {"learning_rate", &Config::learning_rate, "eta, step size of the TD update (Eq. 4)",
+       Range{0, kInf, true, false}},
+      {"gamma", &Config::gamma, "discount", Range{0, 1}},
+      {"batch_size", &Config::batch_size, "transitions per training update", Range{1, 1 << 16}},
+      {"train_every", &Config::train_every, "environment steps between training updates",
+       Range{1, 1 << 20}},
+      {"target_sync", &Config::target_sync, "period of the delayed-model (target) copy",
+       Range{1, 1 << 30}},
+      {"target_sync_unit", &Config::target_sync_unit, "unit of target_sync",
+       Choices{"steps", "episodes"}},
+      {"replay_capacity", &Config::replay_capacity, "transitions kept in the replay buffer",
+       Range{1, 1 << 28}},
+      {"epsilon_start", &Config::epsilon_start, "epsilon-greedy: initial exploration rate",
+       Range{0, 1}},
+      {"epsilon_decay", &Config::epsilon_decay,
+       "epsilon-greedy: steps of the linear decay from epsilon_start to epsilon_min",
+       Range{0, 1 << 30}},
+      {"epsilon_min", &Config::epsilon_min, "epsilon-greedy: final exploration rate", Range{0, 1}},
+      {"obs_scale", &Config::obs_scale,
+       "per-dimension scale of the observation before encoding (the encoder's bandwidth); "
+       "empty = none",
+       std::monostate{}},
+  };
+}
+
+const ConfigKey& find_key(std::string_view name) {
+  for (const auto& key : config_keys()) {
+    if (key.name == name) return key;
+  }
+  std::vector<std::string_view> names;
+  for (const auto& key : config_keys()) names.push_back(key.name);
+  throw Error(fmt::format("unknown config key '{}' (known keys: {})", name, fmt::join(names, ", ")));
+}
+
+std::string_view trim(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = text.find_last_not_of(" \t");
+  return text.substr(first, last - first + 1);
+}
+
+double parse_double(std::string_view key, std::string_view text) {
+  text = trim(text);
+  double value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc{} || end != text.data() + text.size()) {
+    throw Error(fmt::format("config key '{}': '{}' is not a number", key, text));
+  }
+  return value;
+}
+
+int parse_int(std::string_view key, std::string_view text) {
+  text = trim(text);
+  long long value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc{} || end != text.data() + text.size() ||
+      value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max()) {
+    throw Error(fmt::format("config key '{}': '{}' is not an integer", key, text));
+  }
+  return static_cast<int>(value);
+}
+
+bool parse_bool(std::string_view key, std::string_view text) {
+  text = trim(text);
+  if (text == "true") return true;
+  if (text == "false") return false;
+  throw Error(fmt::format("config key '{}': '{}' is not true or false", key, text));
+}
+
+std::vector<double> parse_list(std::string_view key, std::string_view text) {
+  text = trim(text);
+  if (text.starts_with('[') && text.ends_with(']')) text = text.substr(1, text.size() - 2);
+  std::vector<double> values;
+  if (trim(text).empty()) return values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto comma = text.find(',', start);
+    const auto item = text.substr(start, comma == std::string_view::npos ? text.npos : comma - start);
+    values.push_back(parse_double(key, item));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return values;
+}
+
+std::string toml_type_error(std::string_view key, std::string_view wanted,
+                            const toml::source_region& where) {
+  return fmt::format("{}:{}: config key '{}' needs {}", where.path ? *where.path : "config",
+                     where.begin.line, key, wanted);
+}
+
+void set_from_toml(Config& config, const ConfigKey& key, const toml::node& node) {
+  const auto where = node.source();
+  std::visit(
+      Overloaded{
+          [&](int Config::*field) {
+            const auto value = node.value<int64_t>();
+            if (!node.is_integer() || !value) throw Error(toml_type_error(key.name, "an integer", where));
+            if (*value < std::numeric_limits<int>::min() || *value > std::numeric_limits<int>::max())
+              throw Error(toml_type_error(key.name, "an integer that fits in 32 bits", where));
+            config.*field = static_cast<int>(*value);
+          },
+          [&](double Config::*field) {
+            const auto value = node.value<double>();
+            if (!value) throw Error(toml_type_error(key.name, "a number", where));
+            config.*field = *value;
+          },
+          [&](bool Config::*field) {
+            const auto value = node.value<bool>();
+            if (!node.is_boolean() || !value)
+              throw Error(toml_type_error(key.name, "true or false", where));
+            config.*field = *value;
+          },
+          [&](std::string Config::*field) {
+            const auto value = node.value<std::string>();
+            if (!node.is_string() || !value) throw Error(toml_type_error(key.name, "a string", where));
+            config.*field = *value;
+          },
+          [&](std::vector<double> Config::*field) {
+            const auto* array = node.as_array();
+            if (array == nullptr) throw Error(toml_type_error(key.name, "an array of numbers", where));
+            std::vector<double> values;
+            for (const auto& element : *array) {
+              const auto value = element.value<double>();
+              if (!value) throw Error(toml_type_error(key.name, "an array of numbers", where));
+              values.push_back(*value);
+            }
+            config.*field = std::move(values);
+          },
+      },
+      key.field);
+}
+
+std::string type_name(const ConfigField& field) {
+  return std::visit(Overloaded{
+                        [](int Config::*) { return std::string("integer"); },
+                        [](double Config::*) { return std::string("number"); },
+                        [](bool Config::*) { return std::string("bool"); },
+                        [](std::string Config::*) { return std::string("choice"); },
+                        [](std::vector<double> Config::*) { return std::string("list of numbers"); },
+                    },
+                    field);
+}
+
+std::string allowed_text(const ConfigKey& key) {
+  return std::visit(Overloaded{
+                        [](std::monostate) { return std::string(); },
+                        [](const Range& range) {
+                          return fmt::format("{}{}, {}{}", range.low_open ? '(' : '[', range.low,
+                                             range.high, range.high_open ? ')' : ']');
+                        },
+                        [](const std::vector<std::string_view>& choices) {
+                          return fmt::format("{}", fmt::join(choices, " | "));
+                        },
+                    },
+                    key.allowed);
+}
+
+double numeric_value(const Config& config, const ConfigField& field) {
+  if (const auto* as_int = std::get_if<int Config::*>(&field)) return config.**as_int;
+  return config.*std::get<double Config::*>(field);
+}
+
+}  // namespace
+
+const std::vector<ConfigKey>& config_keys() {
+  static const std::vector<ConfigKey> keys = make_keys();
+  return keys;
+}
+
+const std::vector<std::string_view>& hdc_algorithms() {
+  static const std::vector<std::string_view> names{"qhd", "tqhd", "bqhd"};
+  return names;
+}
+
+Config preset_for(std::string_view algorithm) {
+  Config config;
+  if (algorithm == "qhd") {
+    // Spec section 2: one zero-initialised model without prior, acting epsilon-greedy.
+    config.dim = 6000;
+    config.ensemble_size = 1;
+    config.prior_scale = 0.0;
+    config.model_init = "zero";
+    config.epsilon_start = 1.0;
+    config.epsilon_min = 0.05;
+  } else if (algorithm == "tqhd") {
+    config.resample = "step";
+  } else if (algorithm == "bqhd") {
+    config.resample = "episode";
+  } else {
+    throw Error(fmt::format("unknown algorithm '{}' (known: {})", algorithm,
+                            fmt::join(hdc_algorithms(), ", ")));
+  }
+  return config;
+}
+
+void set_key(Config& config, std::string_view key_name, std::string_view value) {
+  const auto& key = find_key(key_name);
+  std::visit(Overloaded{
+                 [&](int Config::*field) { config.*field = parse_int(key.name, value); },
+                 [&](double Config::*field) { config.*field = parse_double(key.name, value); },
+                 [&](bool Config::*field) { config.*field = parse_bool(key.name, value); },
+                 [&](std::string Config::*field) { config.*field = std::string(trim(value)); },
+                 [&](std::vector<double> Config::*field) {
+                   config.*field = parse_list(key.name, value);
+                 },
+             },
+             key.field);
+}
+
+void apply_assignment(Config& config, std::string_view assignment) {
+  const auto equals = assignment.find('=');
+  if (equals == std::string_view::npos || trim(assignment.substr(0, equals)).empty()) {
+    throw Error(fmt::format("--set '{}' is not of the form key=value", assignment));
+  }
+  set_key(config, trim(assignment.substr(0, equals)), assignment.substr(equals + 1));
+}
+
+void apply_toml_text(Config& config, std::string_view text, std::string_view source_name) {
+  toml::table table;
+  try {
+    table = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    const auto& where = e.source();
+    throw Error(fmt::format("{}:{}:{}: malformed TOML: {}", source_name, where.begin.line,
+                            where.begin.column, e.description()));
+  }
+  for (const auto& [name, node] : table) {
+    set_from_toml(config, find_key(name.str()), node);
+  }
+}
+
+void apply_toml_file(Config& config, const std::filesystem::path& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw Error(fmt::format("config file '{}' does not exist or is not a file", path.string()));
+  }
+  std::ifstream input(path);
+  if (!input) throw Error(fmt::format("cannot read config file '{}'", path.string()));
+  const std::string text((std::istreambuf_iterator<char>(input)), std::istreambuf_iterator<char>());
+  apply_toml_text(config, text, path.string());
+}
+
+void validate(const Config& config) {
+  for (const auto& key : config_keys()) {
+    if (const auto* range = std::get_if<Range>(&key.allowed)) {
+      const double value = numeric_value(config, key.field);
+      const bool below = range->low_open ? !(value > range->low) : !(value >= range->low);
+      const bool above = range->high_open ? !(value < range->high) : !(value <= range->high);
+      if (below || above) {
+        throw Error(fmt::format("config key '{}' = {} is outside {}", key.name, value,
+                                allowed_text(key)));
+      }
+    } else if (const auto* choices = std::get_if<std::vector<std::string_view>>(&key.allowed)) {
+      const auto& value = config.*std::get<std::string Config::*>(key.field);
+      if (std::find(choices->begin(), choices->end(), value) == choices->end()) {
+        throw Error(fmt::format("config key '{}' = '{}' is not one of {}", key.name, value,
+                                allowed_text(key)));
+      }
+    }
+  }
+  for (const double scale : config.obs_scale) {
+    if (!std::isfinite(scale)) throw Error("config key 'obs_scale' holds a value that is not finite");
+  }
+  if (config.epsilon_min > config.epsilon_start) {
+    throw Error(fmt::format("config key 'epsilon_min' = {} is above epsilon_start = {}",
+                            config.epsilon_min, config.epsilon_start));
+  }
+}
+
+nlohmann::json to_json(const Config& config) {
+  nlohmann::json json = nlohmann::json::object();
+  for (const auto& key : config_keys()) {
+    std::visit([&](auto field) { json[std::string(key.name)] = config.*field; }, key.field);
+  }
+  return json;
+}
+
+std::string describe_keys() {
+  std::string text;
+  for (const auto& key : config_keys()) {
+    const auto allowed = allowed_text(key);
+    text += fmt::format("  {:<18} {:<16} {}{}\n", key.name, type_name(key.field), key.meaning,
+                        allowed.empty() ? "" : fmt::format(" ({})", allowed));
+  }
+  return text;
+}
+
+}  // namespace hdrl

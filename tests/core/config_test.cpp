@@ -1,0 +1,160 @@
+#include "hdrl/config.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Config, QhdPresetIsOneZeroModelWithoutPriorActingEpsilonGreedy) {
+  const Config qhd = preset_for("qhd");
+  EXPECT_EQ(qhd.dim, 6000);
+  EXPECT_EQ(qhd.ensemble_size, 1);
+  EXPECT_EQ(qhd.prior_scale, 0.0);
+  EXPECT_EQ(qhd.model_init, "zero");
+  EXPECT_EQ(qhd.epsilon_start, 1.0);
+  EXPECT_EQ(qhd.epsilon_min, 0.05);
+  EXPECT_EQ(qhd.epsilon_decay, 10000);
+}
+
+TEST(Config, EnsemblePresetsDifferOnlyInWhenTheyResample) {
+  Config tqhd = preset_for("tqhd");
+  const Config bqhd = preset_for("bqhd");
+  EXPECT_EQ(tqhd.resample, "step");
+  EXPECT_EQ(bqhd.resample, "episode");
+  EXPECT_EQ(bqhd.dim, 2000);
+  EXPECT_EQ(bqhd.ensemble_size, 10);
+  EXPECT_EQ(bqhd.prior_scale, 5.0);
+  EXPECT_EQ(bqhd.mask_prob, 1.0);
+  EXPECT_EQ(bqhd.epsilon_start, 0.0);
+  tqhd.resample = "episode";
+  EXPECT_EQ(tqhd, bqhd);
+}
+
+TEST(Config, RejectsAnUnknownAlgorithmNamingTheKnownOnes) {
+  EXPECT_THAT(error_of([] { preset_for("dqn9"); }), HasSubstr("unknown algorithm 'dqn9'"));
+}
+
+TEST(Config, SetsEveryKindOfKeyFromItsTextForm) {
+  Config config;
+  apply_assignment(config, "dim=1234");
+  apply_assignment(config, "gamma = 0.5");
+  apply_assignment(config, "bias_phase=false");
+  apply_assignment(config, "model_init=zero");
+  apply_assignment(config, "obs_scale=2,2,20,3");
+  EXPECT_EQ(config.dim, 1234);
+  EXPECT_EQ(config.gamma, 0.5);
+  EXPECT_FALSE(config.bias_phase);
+  EXPECT_EQ(config.model_init, "zero");
+  EXPECT_EQ(config.obs_scale, (std::vector<double>{2, 2, 20, 3}));
+  apply_assignment(config, "obs_scale=[1.5, 3]");
+  EXPECT_EQ(config.obs_scale, (std::vector<double>{1.5, 3}));
+}
+
+TEST(Config, RejectsAnUnknownKey) {
+  Config config;
+  EXPECT_THAT(error_of([&] { apply_assignment(config, "dimension=3"); }),
+              HasSubstr("unknown config key 'dimension'"));
+}
+
+TEST(Config, RejectsAValueOfTheWrongType) {
+  Config config;
+  EXPECT_THAT(error_of([&] { apply_assignment(config, "dim=2000.5"); }),
+              HasSubstr("'dim': '2000.5' is not an integer"));
+  EXPECT_THAT(error_of([&] { apply_assignment(config, "gamma=high"); }), HasSubstr("not a number"));
+  EXPECT_THAT(error_of([&] { apply_assignment(config, "bias_phase=yes"); }),
+              HasSubstr("not true or false"));
+  EXPECT_THAT(error_of([&] { apply_assignment(config, "nonsense"); }),
+              HasSubstr("not of the form key=value"));
+}
+
+struct OutOfRange {
+  const char* assignment;
+  const char* message;
+};
+
+class ConfigRange : public ::testing::TestWithParam<OutOfRange> {};
+
+TEST_P(ConfigRange, RejectsAValueOutsideTheKeysRange) {
+  Config config;
+  apply_assignment(config, GetParam().assignment);
+  EXPECT_THAT(error_of([&] { validate(config); }), HasSubstr(GetParam().message));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Keys, ConfigRange,
+    ::testing::Values(OutOfRange{"dim=0", "'dim' = 0 is outside [1"},
+                      OutOfRange{"dim=-5", "'dim' = -5"},
+                      OutOfRange{"mask_prob=0", "'mask_prob' = 0 is outside (0, 1]"},
+                      OutOfRange{"mask_prob=1.5", "'mask_prob' = 1.5"},
+                      OutOfRange{"prior_scale=-1", "'prior_scale' = -1"},
+                      OutOfRange{"gamma=1.01", "'gamma'"},
+                      OutOfRange{"learning_rate=0", "'learning_rate'"},
+                      OutOfRange{"batch_size=0", "'batch_size'"},
+                      OutOfRange{"model_init=uniform", "'model_init' = 'uniform' is not one of"},
+                      OutOfRange{"resample=never", "'resample'"},
+                      OutOfRange{"target_sync_unit=hours", "'target_sync_unit'"},
+                      OutOfRange{"obs_scale=1,nan", "'obs_scale'"}));
+
+TEST(Config, AcceptsEveryPreset) {
+  for (const auto algorithm : hdc_algorithms()) EXPECT_NO_THROW(validate(preset_for(algorithm)));
+}
+
+TEST(Config, ReadsKeysFromToml) {
+  Config config;
+  apply_toml_text(config, "dim = 3000\nprior_scale = 63\nobs_scale = [2, 2, 20, 3]\nresample = \"step\"\n",
+                  "test.toml");
+  EXPECT_EQ(config.dim, 3000);
+  EXPECT_EQ(config.prior_scale, 63.0);
+  EXPECT_EQ(config.obs_scale, (std::vector<double>{2, 2, 20, 3}));
+  EXPECT_EQ(config.resample, "step");
+}
+
+TEST(Config, RejectsMalformedTomlWithItsPosition) {
+  Config config;
+  EXPECT_THAT(error_of([&] { apply_toml_text(config, "dim = = 3\n", "bad.toml"); }),
+              HasSubstr("bad.toml:1"));
+  EXPECT_THAT(error_of([&] { apply_toml_text(config, "dim = 3\n", "bad.toml"); }),
+              HasSubstr("no error"));
+}
+
+TEST(Config, RejectsAnUnknownOrMistypedTomlKey) {
+  Config config;
+  EXPECT_THAT(error_of([&] { apply_toml_text(config, "learning_rat = 0.1\n", "a.toml"); }),
+              HasSubstr("unknown config key 'learning_rat'"));
+  EXPECT_THAT(error_of([&] { apply_toml_text(config, "dim = \"big\"\n", "a.toml"); }),
+              HasSubstr("'dim' needs an integer"));
+}
+
+TEST(Config, RejectsAMissingConfigFile) {
+  Config config;
+  EXPECT_THAT(error_of([&] { apply_toml_file(config, "no/such/file.toml"); }),
+              HasSubstr("'no/such/file.toml' does not exist"));
+}
+
+TEST(Config, RecordsEveryKeyInJson) {
+  const auto json = to_json(preset_for("bqhd"));
+  EXPECT_EQ(json.size(), config_keys().size());
+  EXPECT_EQ(json.at("dim"), 2000);
+  EXPECT_EQ(json.at("resample"), "episode");
+}
+
+}  // namespace
+}  // namespace hdrl
