@@ -1,0 +1,37 @@
+#pragma once
+
+// FHRR phasor encoding (spec section 1): S = exp(i (Theta^T s + b)), with Theta ~ N(0, 1)^{n x D}
+// and an optional fixed phase offset b ~ U[0, 2 pi). A complex hypervector is kept as its real
+// features [cos(phi) | sin(phi)] (1 x 2D), because then Re(S . conj(W)) = [cos | sin] . [Re W | Im W]
+// and every similarity of a minibatch is one real matrix product (spec section 4).
+
+#include <span>
+
+#include "hdrl/hdc/types.hpp"
+#include "hdrl/rng.hpp"
+
+namespace hdrl {
+
+class PhasorEncoder {
+ public:
+  // obs_scale (empty or one value per input) scales the observation before encoding, which is
+  // the same as scaling the rows of Theta: it sets the kernel's bandwidth per dimension.
+  PhasorEncoder(int input_size, int dim, bool bias_phase, std::span<const double> obs_scale,
+                Pcg64& rng);
+
+  int input_size() const { return static_cast<int>(theta_.rows()); }
+  int dim() const { return static_cast<int>(theta_.cols()); }
+
+  // states: B x n. features: resized to B x 2D, row b = [cos(phi_b) | sin(phi_b)].
+  void encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix& features) const;
+
+  const RowMatrix& theta() const { return theta_; }  // n x D, obs_scale folded in
+  const Eigen::RowVectorXf& bias() const { return bias_; }
+
+ private:
+  RowMatrix theta_;
+  Eigen::RowVectorXf bias_;
+  mutable RowMatrix phases_;  // scratch, kept to avoid an allocation per call
+};
+
+}  // namespace hdrl

@@ -1,0 +1,69 @@
+#pragma once
+
+// k HDC sub-models x m actions, stacked in one (k*m) x 2D real matrix so that all of them are
+// evaluated and trained in the same matrix products (spec sections 3-4). Row i*m + a holds
+// [Re | Im] of sub-model i's hypervector for action a. QHD is the case k = 1 without prior.
+
+#include <cstdint>
+#include <span>
+
+#include "hdrl/hdc/types.hpp"
+#include "hdrl/rng.hpp"
+
+namespace hdrl {
+
+enum class ModelInit { normal, zero };
+
+// A minibatch whose states are already encoded (B rows of [cos | sin] features).
+struct EncodedBatch {
+  Eigen::Ref<const RowMatrix> features;       // B x 2D, states s
+  Eigen::Ref<const RowMatrix> next_features;  // B x 2D, next states s'
+  std::span<const int> actions;        // B
+  std::span<const float> rewards;      // B
+  std::span<const std::uint8_t> terminated;  // B: 1 where s' is terminal (no bootstrap)
+  const RowMatrix* masks = nullptr;    // B x k bootstrap masks in {0, 1}; nullptr = all ones
+};
+
+class StackedEnsemble {
+ public:
+  StackedEnsemble(int members, int actions, int dim, ModelInit init, double prior_scale,
+                  Pcg64& rng);
+
+  int members() const { return members_; }
+  int actions() const { return actions_; }
+  int dim() const { return dim_; }
+
+  // Eq. 5 for every (sub-model, action) pair: out is B x (k*m), column i*m + a.
+  void q_values(const RowMatrix& features, RowMatrix& out) const;
+  // Eq. 5 for one sub-model and one encoded state (1 x 2D): its m action values.
+  Vector member_q_values(int member, const Eigen::Ref<const Eigen::RowVectorXf>& feature) const;
+
+  // Eq. 4 for all sub-models at once, each against its own delayed copy:
+  // M_{i,a_b} += eta * mask_{b,i} * (q_{b,i} - qhat_{b,i}) * S_b, summed over the minibatch,
+  // with q = r (terminal) or r + gamma * max_a' Qbar_i(S'_b, a'). All estimates use the model as
+  // it stood before the update.
+  void td_update(const EncodedBatch& batch, float learning_rate, float gamma);
+
+  // The delayed (target) model becomes a copy of the current one.
+  void sync_target();
+
+  // M + P: what Eq. 5 uses. The prior P is fixed, so training M + P trains exactly M.
+  const RowMatrix& weights() const { return weights_; }
+  const RowMatrix& target_weights() const { return target_weights_; }
+  const RowMatrix& prior() const { return prior_; }
+  RowMatrix model() const { return weights_ - prior_; }
+
+ private:
+  int members_;
+  int actions_;
+  int dim_;
+  RowMatrix prior_;
+  RowMatrix weights_;
+  RowMatrix target_weights_;
+  // Scratch of td_update, kept to avoid allocations on the hot path.
+  RowMatrix online_q_;
+  RowMatrix target_q_;
+  RowMatrix coefficients_;
+};
+
+}  // namespace hdrl

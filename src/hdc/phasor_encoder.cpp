@@ -1,0 +1,45 @@
+#include "hdrl/hdc/phasor_encoder.hpp"
+
+#include <fmt/format.h>
+#include <numbers>
+
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+
+PhasorEncoder::PhasorEncoder(int input_size, int dim, bool bias_phase,
+                             std::span<const double> obs_scale, Pcg64& rng)
+    : theta_(input_size, dim), bias_(Eigen::RowVectorXf::Zero(dim)) {
+  if (input_size <= 0 || dim <= 0) {
+    throw Error(fmt::format("encoder needs a positive input size and dim, got {} and {}",
+                            input_size, dim));
+  }
+  if (!obs_scale.empty() && obs_scale.size() != static_cast<std::size_t>(input_size)) {
+    throw Error(fmt::format("obs_scale has {} values but the observation has {}", obs_scale.size(),
+                            input_size));
+  }
+  for (int j = 0; j < input_size; ++j) {
+    const double scale = obs_scale.empty() ? 1.0 : obs_scale[static_cast<std::size_t>(j)];
+    for (int d = 0; d < dim; ++d) theta_(j, d) = static_cast<float>(scale * rng.normal());
+  }
+  if (bias_phase) {
+    for (int d = 0; d < dim; ++d) {
+      bias_(d) = static_cast<float>(rng.uniform(0.0, 2.0 * std::numbers::pi));
+    }
+  }
+}
+
+void PhasorEncoder::encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix& features) const {
+  if (states.cols() != theta_.rows()) {
+    throw Error(fmt::format("encoder expects states of size {}, got {}", theta_.rows(),
+                            states.cols()));
+  }
+  const Eigen::Index d = theta_.cols();
+  phases_.noalias() = states * theta_;
+  phases_.rowwise() += bias_;
+  features.resize(states.rows(), 2 * d);
+  features.leftCols(d) = phases_.array().cos();
+  features.rightCols(d) = phases_.array().sin();
+}
+
+}  // namespace hdrl

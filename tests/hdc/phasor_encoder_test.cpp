@@ -1,0 +1,108 @@
+#include "hdrl/hdc/phasor_encoder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+namespace {
+
+TEST(PhasorEncoder, EncodesEachDimensionAsTheExponentialOfItsPhase) {
+  Pcg64 rng(7);
+  const std::vector<double> scale{2.0, 0.5, 10.0};
+  const PhasorEncoder encoder(3, 257, true, scale, rng);
+  RowMatrix states(2, 3);
+  states << 0.1F, -0.4F, 0.02F, -1.5F, 0.3F, 0.7F;
+  RowMatrix features;
+  encoder.encode(states, features);
+  ASSERT_EQ(features.rows(), 2);
+  ASSERT_EQ(features.cols(), 2 * 257);
+  for (int b = 0; b < 2; ++b) {
+    for (int d = 0; d < 257; ++d) {
+      double phase = encoder.bias()(d);
+      for (int j = 0; j < 3; ++j) phase += double{states(b, j)} * encoder.theta()(j, d);
+      EXPECT_NEAR(features(b, d), std::cos(phase), 2e-5) << "b=" << b << " d=" << d;
+      EXPECT_NEAR(features(b, 257 + d), std::sin(phase), 2e-5) << "b=" << b << " d=" << d;
+    }
+  }
+}
+
+TEST(PhasorEncoder, FoldsObsScaleIntoTheRowsOfTheta) {
+  Pcg64 plain_rng(3);
+  Pcg64 scaled_rng(3);
+  const PhasorEncoder plain(2, 64, false, {}, plain_rng);
+  const std::vector<double> scale{3.0, 0.25};
+  const PhasorEncoder scaled(2, 64, false, scale, scaled_rng);
+  for (int d = 0; d < 64; ++d) {
+    EXPECT_FLOAT_EQ(scaled.theta()(0, d), 3.0F * plain.theta()(0, d));
+    EXPECT_FLOAT_EQ(scaled.theta()(1, d), 0.25F * plain.theta()(1, d));
+  }
+}
+
+TEST(PhasorEncoder, GivesUnitMagnitudeInEveryDimension) {
+  Pcg64 rng(1);
+  const PhasorEncoder encoder(4, 1000, true, {}, rng);
+  RowMatrix states = RowMatrix::Random(5, 4) * 3.0F;
+  RowMatrix features;
+  encoder.encode(states, features);
+  const auto magnitude =
+      features.leftCols(1000).array().square() + features.rightCols(1000).array().square();
+  EXPECT_LT((magnitude - 1.0F).abs().maxCoeff(), 1e-5F);
+}
+
+TEST(PhasorEncoder, MakesDistantStatesNearlyOrthogonal) {
+  // Re(S . conj(S')) / D of independent phasors has mean 0 and spread 1 / sqrt(2D).
+  constexpr int kDim = 4000;
+  constexpr int kPairs = 200;
+  Pcg64 rng(11);
+  const PhasorEncoder encoder(4, kDim, true, {}, rng);
+  RowMatrix states(2 * kPairs, 4);
+  for (int r = 0; r < states.rows(); ++r) {
+    for (int j = 0; j < 4; ++j) states(r, j) = static_cast<float>(rng.uniform(-20.0, 20.0));
+  }
+  RowMatrix features;
+  encoder.encode(states, features);
+  double sum = 0.0;
+  double sum_of_squares = 0.0;
+  for (int p = 0; p < kPairs; ++p) {
+    const double similarity = features.row(2 * p).dot(features.row(2 * p + 1)) / kDim;
+    sum += similarity;
+    sum_of_squares += similarity * similarity;
+  }
+  const double mean = sum / kPairs;
+  const double spread = std::sqrt(sum_of_squares / kPairs - mean * mean);
+  const double expected_spread = 1.0 / std::sqrt(2.0 * kDim);
+  EXPECT_LT(std::abs(mean), 4.0 * expected_spread / std::sqrt(double{kPairs}));
+  EXPECT_NEAR(spread, expected_spread, 0.25 * expected_spread);
+  EXPECT_NEAR(features.row(0).dot(features.row(0)) / kDim, 1.0, 1e-4);
+}
+
+TEST(PhasorEncoder, MakesNearbyStatesSimilar) {
+  Pcg64 rng(5);
+  const PhasorEncoder encoder(1, 4000, true, {}, rng);
+  RowMatrix states(2, 1);
+  states << 0.0F, 0.3F;
+  RowMatrix features;
+  encoder.encode(states, features);
+  // The kernel of N(0, 1) phases is exp(-|s - s'|^2 / 2).
+  EXPECT_NEAR(features.row(0).dot(features.row(1)) / 4000.0, std::exp(-0.045), 0.03);
+}
+
+TEST(PhasorEncoder, RejectsAnObsScaleOfTheWrongLength) {
+  Pcg64 rng(1);
+  const std::vector<double> scale{1.0, 2.0};
+  EXPECT_THROW(PhasorEncoder(4, 10, true, scale, rng), Error);
+}
+
+TEST(PhasorEncoder, RejectsStatesOfTheWrongSize) {
+  Pcg64 rng(1);
+  const PhasorEncoder encoder(4, 10, true, {}, rng);
+  RowMatrix features;
+  EXPECT_THROW(encoder.encode(RowMatrix::Zero(1, 3), features), Error);
+}
+
+}  // namespace
+}  // namespace hdrl
