@@ -1,0 +1,31 @@
+#pragma once
+
+// The agent interface. The runner drives it and knows nothing about HDC or neural networks.
+
+#include <span>
+
+#include "hdrl/env.hpp"
+
+namespace hdrl {
+
+struct Transition {
+  std::span<const float> observation;
+  int action = 0;
+  double reward = 0.0;
+  std::span<const float> next_observation;
+  bool terminated = false;  // no bootstrap beyond next_observation
+  bool truncated = false;   // cut short: bootstraps like any other step
+};
+
+class Agent {
+ public:
+  virtual ~Agent() = default;
+
+  virtual void on_episode_start() = 0;
+  virtual int act(std::span<const float> observation) = 0;
+  // Stores the transition and trains when the schedule says so.
+  virtual void observe(const Transition& transition) = 0;
+  virtual void on_episode_end() = 0;
+};
+
+}  // namespace hdrl

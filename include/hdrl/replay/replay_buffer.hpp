@@ -1,0 +1,56 @@
+#pragma once
+
+// Experience replay with bootstrap masks (spec section 3). It stores raw observations, never
+// hypervectors, so memory stays small; every stored transition gets its own Bernoulli(p) mask
+// over the k sub-models, drawn once when it is stored.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "hdrl/hdc/types.hpp"
+#include "hdrl/rng.hpp"
+
+namespace hdrl {
+
+struct Minibatch {
+  RowMatrix states;       // B x n
+  RowMatrix next_states;  // B x n
+  std::vector<int> actions;
+  std::vector<float> rewards;
+  std::vector<std::uint8_t> terminated;
+  RowMatrix masks;  // B x k in {0, 1}
+};
+
+class ReplayBuffer {
+ public:
+  ReplayBuffer(int capacity, int observation_size, int members, double mask_prob);
+
+  // A full buffer overwrites its oldest transition. mask_rng is used only when mask_prob < 1.
+  void add(std::span<const float> state, int action, double reward,
+           std::span<const float> next_state, bool terminated, Pcg64& mask_rng);
+  // Uniform with replacement.
+  void sample(int batch_size, Pcg64& rng, Minibatch& out) const;
+
+  int size() const { return size_; }
+  int capacity() const { return capacity_; }
+  bool masks_all_ones() const { return mask_prob_ >= 1.0; }
+  // Transition i's mask (0 <= i < size(), in storage order), for inspection.
+  std::span<const std::uint8_t> mask(int i) const;
+
+ private:
+  int capacity_;
+  int observation_size_;
+  int members_;
+  double mask_prob_;
+  int next_ = 0;
+  int size_ = 0;
+  RowMatrix states_;
+  RowMatrix next_states_;
+  std::vector<int> actions_;
+  std::vector<float> rewards_;
+  std::vector<std::uint8_t> terminated_;
+  std::vector<std::uint8_t> masks_;  // capacity x k
+};
+
+}  // namespace hdrl

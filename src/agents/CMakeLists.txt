@@ -1,0 +1,2 @@
+add_library(hdrl_agents STATIC hdc_agent.cpp make_agent.cpp)
+target_link_libraries(hdrl_agents PUBLIC hdrl_hdc hdrl_replay PRIVATE fmt::fmt hdrl_warnings hdrl_arch)

@@ -1,0 +1,2 @@
+add_library(hdrl_replay STATIC replay_buffer.cpp)
+target_link_libraries(hdrl_replay PUBLIC hdrl_core Eigen3::Eigen PRIVATE fmt::fmt hdrl_warnings hdrl_arch)

@@ -1,0 +1,80 @@
+#include "hdrl/replay/replay_buffer.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+
+ReplayBuffer::ReplayBuffer(int capacity, int observation_size, int members, double mask_prob)
+    : capacity_(capacity),
+      observation_size_(observation_size),
+      members_(members),
+      mask_prob_(mask_prob),
+      states_(capacity, observation_size),
+      next_states_(capacity, observation_size),
+      actions_(static_cast<std::size_t>(capacity)),
+      rewards_(static_cast<std::size_t>(capacity)),
+      terminated_(static_cast<std::size_t>(capacity)),
+      masks_(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(members), 1) {
+  if (capacity <= 0 || observation_size <= 0 || members <= 0) {
+    throw Error(fmt::format("replay buffer needs positive sizes, got capacity {}, observation {}, "
+                            "members {}",
+                            capacity, observation_size, members));
+  }
+}
+
+void ReplayBuffer::add(std::span<const float> state, int action, double reward,
+                       std::span<const float> next_state, bool terminated, Pcg64& mask_rng) {
+  if (state.size() != static_cast<std::size_t>(observation_size_) ||
+      next_state.size() != static_cast<std::size_t>(observation_size_)) {
+    throw Error(fmt::format("replay buffer stores observations of size {}, got {} and {}",
+                            observation_size_, state.size(), next_state.size()));
+  }
+  const auto slot = static_cast<std::size_t>(next_);
+  states_.row(next_) = Eigen::Map<const Eigen::RowVectorXf>(state.data(), observation_size_);
+  next_states_.row(next_) =
+      Eigen::Map<const Eigen::RowVectorXf>(next_state.data(), observation_size_);
+  actions_[slot] = action;
+  rewards_[slot] = static_cast<float>(reward);
+  terminated_[slot] = terminated ? 1 : 0;
+  if (!masks_all_ones()) {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(members_); ++i) {
+      masks_[slot * static_cast<std::size_t>(members_) + i] = mask_rng.bernoulli(mask_prob_) ? 1 : 0;
+    }
+  }
+  next_ = (next_ + 1) % capacity_;
+  size_ = std::min(size_ + 1, capacity_);
+}
+
+void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
+  if (size_ == 0) throw Error("cannot sample from an empty replay buffer");
+  const auto count = static_cast<std::size_t>(batch_size);
+  out.states.resize(batch_size, observation_size_);
+  out.next_states.resize(batch_size, observation_size_);
+  out.actions.resize(count);
+  out.rewards.resize(count);
+  out.terminated.resize(count);
+  out.masks.resize(batch_size, members_);
+  for (int b = 0; b < batch_size; ++b) {
+    const auto index = static_cast<int>(rng.integers(0, size_));
+    const auto slot = static_cast<std::size_t>(index);
+    const auto row = static_cast<std::size_t>(b);
+    out.states.row(b) = states_.row(index);
+    out.next_states.row(b) = next_states_.row(index);
+    out.actions[row] = actions_[slot];
+    out.rewards[row] = rewards_[slot];
+    out.terminated[row] = terminated_[slot];
+    for (int i = 0; i < members_; ++i) {
+      out.masks(b, i) = masks_[slot * static_cast<std::size_t>(members_) + static_cast<std::size_t>(i)];
+    }
+  }
+}
+
+std::span<const std::uint8_t> ReplayBuffer::mask(int i) const {
+  const auto members = static_cast<std::size_t>(members_);
+  return std::span<const std::uint8_t>(masks_).subspan(static_cast<std::size_t>(i) * members, members);
+}
+
+}  // namespace hdrl

@@ -1,0 +1,1 @@
+hdrl_test(hdc_agent_test hdc_agent_test.cpp)
