@@ -1,0 +1,23 @@
+#pragma once
+
+// Per-task hyperparameters, as rl-zoo keeps a file per environment: each entry is a --set
+// assignment with the measurement behind it (docs/REPRODUCTION.md has the runs).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hdrl/config.hpp"
+
+namespace hdrl {
+
+struct TaskDefault {
+  std::string_view assignment;  // "key=value"
+  std::string_view why;
+};
+
+// The defaults of the task registered as env_name (exact name, or "Chain-N" for every chain).
+const std::vector<TaskDefault>& task_defaults(std::string_view env_name);
+void apply_task_defaults(Config& config, std::string_view env_name);
+
+}  // namespace hdrl

@@ -1,0 +1,44 @@
+#pragma once
+
+// The loop that connects an environment and an agent: it knows neither HDC nor DQN.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+
+#include "hdrl/agent.hpp"
+#include "hdrl/env.hpp"
+
+namespace hdrl {
+
+struct EpisodeRecord {
+  long long episode = 0;  // 1-based
+  double episode_return = 0.0;
+  long long length = 0;
+  long long total_steps = 0;  // environment steps since the run began, this episode included
+  double wall_seconds = 0.0;  // since the run began
+};
+
+// The run ends at whichever limit is reached first; an episode cut off by the step limit is not
+// recorded. At least one of episodes and steps must be set. stop_when, if set, ends the run after
+// the first episode it accepts (a protocol such as "solved": 50 optimal episodes).
+struct RunLimits {
+  std::optional<long long> episodes{};
+  std::optional<long long> steps{};
+  std::function<bool(const EpisodeRecord&)> stop_when{};
+};
+
+struct RunTotals {
+  long long episodes = 0;
+  long long total_steps = 0;
+  double wall_seconds = 0.0;
+};
+
+using EpisodeCallback = std::function<void(const EpisodeRecord&)>;
+
+// The first reset uses the seed (as Gymnasium's reset(seed=seed)); later resets continue the
+// environment's generator.
+RunTotals run_training(Env& env, Agent& agent, const RunLimits& limits, std::uint64_t seed,
+                       const EpisodeCallback& on_episode);
+
+}  // namespace hdrl

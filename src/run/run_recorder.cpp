@@ -1,0 +1,50 @@
+#include "hdrl/run/run_recorder.hpp"
+
+#include <fmt/format.h>
+
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+
+namespace fs = std::filesystem;
+
+RunRecorder::RunRecorder(const fs::path& directory, bool overwrite) : directory_(directory) {
+  std::error_code error;
+  fs::create_directories(directory_, error);
+  if (error || !fs::is_directory(directory_)) {
+    throw Error(fmt::format("cannot create output directory '{}'", directory_.string()));
+  }
+  for (const char* name : {"episodes.csv", "summary.json"}) {
+    if (!overwrite && fs::exists(directory_ / name)) {
+      throw Error(fmt::format("'{}' already holds a run ({}): choose another --out or pass "
+                              "--overwrite",
+                              directory_.string(), name));
+    }
+  }
+  episodes_.open(directory_ / "episodes.csv", std::ios::trunc);
+  if (!episodes_) {
+    throw Error(fmt::format("cannot write '{}'", (directory_ / "episodes.csv").string()));
+  }
+  episodes_ << kEpisodesHeader << '\n' << std::flush;
+}
+
+void RunRecorder::record(const EpisodeRecord& episode) {
+  // Returns print exactly (shortest round-trip); wall time to the microsecond.
+  episodes_ << fmt::format("{},{},{},{},{:.6f}\n", episode.episode, episode.episode_return,
+                           episode.length, episode.total_steps, episode.wall_seconds)
+            << std::flush;
+  if (!episodes_) throw Error(fmt::format("writing '{}' failed", (directory_ / "episodes.csv").string()));
+}
+
+void RunRecorder::write_summary(const nlohmann::json& summary) const {
+  const fs::path final_path = directory_ / "summary.json";
+  const fs::path temporary = directory_ / "summary.json.tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    out << summary.dump(2) << '\n';
+    if (!out) throw Error(fmt::format("cannot write '{}'", temporary.string()));
+  }
+  fs::rename(temporary, final_path);
+}
+
+}  // namespace hdrl

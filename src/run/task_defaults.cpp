@@ -1,0 +1,39 @@
+#include "hdrl/run/task_defaults.hpp"
+
+#include <map>
+
+namespace hdrl {
+namespace {
+
+// The encoder's bandwidth: with Theta ~ N(0, 1) two encodings are about exp(-|s - s'|^2 / 2)
+// alike, so each observation is scaled until its typical range spans a few radians of phase.
+const TaskDefault kCartPoleScale{
+    "obs_scale=2,2,20,3",
+    "spec section 8: moved BQHD from 267 to the 2000-step cap (pole angle ends at +-0.21 rad)"};
+const TaskDefault kAcrobotScale{
+    "obs_scale=1,1,1,1,0.3,0.15",
+    "spec section 8: BQHD reaches Acrobot-sparse's goal in 83-98% of late episodes, never raw"};
+
+const std::map<std::string_view, std::vector<TaskDefault>>& table() {
+  static const std::map<std::string_view, std::vector<TaskDefault>> defaults{
+      {"CartPole-v1", {kCartPoleScale}},
+      {"CartPole-long", {kCartPoleScale}},
+      {"Acrobot-v1", {kAcrobotScale}},
+      {"Acrobot-sparse", {kAcrobotScale}},
+  };
+  return defaults;
+}
+
+}  // namespace
+
+const std::vector<TaskDefault>& task_defaults(std::string_view env_name) {
+  static const std::vector<TaskDefault> none;
+  const auto found = table().find(env_name);
+  return found == table().end() ? none : found->second;
+}
+
+void apply_task_defaults(Config& config, std::string_view env_name) {
+  for (const auto& entry : task_defaults(env_name)) apply_assignment(config, entry.assignment);
+}
+
+}  // namespace hdrl
