@@ -1,9 +1,26 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "commands.hpp"
 #include "hdrl/error.hpp"
+
+namespace {
+
+// CLI11 would report an unknown verb as a missing one; name it instead.
+void reject_unknown_verb(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return;
+  const std::string verb = argv[1];
+  std::string known;
+  for (const auto* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (sub->get_name() == verb) return;
+    known += (known.empty() ? "" : ", ") + sub->get_name();
+  }
+  throw hdrl::Error("unknown verb '" + verb + "' (verbs: " + known + ")");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"hdrl: hyperdimensional reinforcement learning (QHD, TQHD, BQHD)", "hdrl"};
@@ -13,6 +30,7 @@ int main(int argc, char** argv) {
   hdrl::cli::add_rollout_command(app);
   hdrl::cli::add_envs_command(app);
   try {
+    reject_unknown_verb(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);

@@ -1,0 +1,131 @@
+// hdrl train: one training run, recorded as DIR/episodes.csv and DIR/summary.json.
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "env_options.hpp"
+#include "hdrl/agents/make_agent.hpp"
+#include "hdrl/config.hpp"
+#include "hdrl/envs/registry.hpp"
+#include "hdrl/error.hpp"
+#include "hdrl/run/moving_average.hpp"
+#include "hdrl/run/run_recorder.hpp"
+#include "hdrl/run/task_defaults.hpp"
+#include "hdrl/run/train_loop.hpp"
+#include "progress_line.hpp"
+
+namespace hdrl::cli {
+namespace {
+
+struct TrainArgs {
+  std::string algo;
+  std::string env;
+  std::optional<long long> episodes;
+  std::optional<long long> steps;
+  std::uint64_t seed = 0;
+  std::string out;
+  std::string config_file;
+  std::vector<std::string> sets;
+  std::vector<std::string> env_opts;
+  bool overwrite = false;
+};
+
+constexpr std::size_t kAverageWindow = 20;
+
+Config build_config(const TrainArgs& args) {
+  Config config = preset_for(args.algo);
+  apply_task_defaults(config, args.env);
+  if (!args.config_file.empty()) apply_toml_file(config, args.config_file);
+  for (const auto& assignment : args.sets) apply_assignment(config, assignment);
+  validate(config);
+  return config;
+}
+
+RunLimits build_limits(const TrainArgs& args) {
+  for (const auto& [name, value] : {std::pair{"--episodes", args.episodes}, {"--steps", args.steps}}) {
+    if (value && *value <= 0) throw Error(fmt::format("{} must be positive, got {}", name, *value));
+  }
+  return {.episodes = args.episodes, .steps = args.steps};
+}
+
+void run(const TrainArgs& args) {
+  const EnvOptions env_options = parse_env_options(args.env_opts);
+  const RunLimits limits = build_limits(args);
+  std::unique_ptr<Env> env = make_env(args.env, env_options);
+  const Config config = build_config(args);
+  const auto observation_size = static_cast<int>(env->observation_space().size());
+  const int action_count = env->action_space().n;
+  std::unique_ptr<Agent> agent =
+      make_agent(args.algo, config, observation_size, action_count, args.seed);
+
+  RunRecorder recorder(args.out, args.overwrite);
+  MovingAverage average(kAverageWindow);
+  ProgressLine progress;
+  const RunTotals totals =
+      run_training(*env, *agent, limits, args.seed, [&](const EpisodeRecord& episode) {
+        recorder.record(episode);
+        average.add(episode.episode_return);
+        progress.show(fmt::format("{} {} | episode {} | return {:g} | avg{} {:.1f} | {:.0f} steps/s",
+                                  args.algo, args.env, episode.episode, episode.episode_return,
+                                  kAverageWindow, average.mean(),
+                                  static_cast<double>(episode.total_steps) /
+                                      std::max(episode.wall_seconds, 1e-9)));
+      });
+  progress.finish();
+
+  const double steps_per_second =
+      static_cast<double>(totals.total_steps) / std::max(totals.wall_seconds, 1e-9);
+  nlohmann::json summary{
+      {"algo", args.algo},
+      {"env", args.env},
+      {"env_options", env_options},
+      {"seed", args.seed},
+      {"episodes", totals.episodes},
+      {"total_steps", totals.total_steps},
+      {"wall_seconds", totals.wall_seconds},
+      {"steps_per_second", steps_per_second},
+      {"mean_return_last20", average.empty() ? nlohmann::json(nullptr) : nlohmann::json(average.mean())},
+      {"config", to_json(config)},
+  };
+  recorder.write_summary(summary);
+  std::cout << fmt::format(
+      "{} on {} (seed {}): {} episodes, {} steps in {:.1f} s ({:.0f} steps/s); mean return of the "
+      "last {} episodes {}\nwrote {}/episodes.csv and {}/summary.json\n",
+      args.algo, args.env, args.seed, totals.episodes, totals.total_steps, totals.wall_seconds,
+      steps_per_second, kAverageWindow,
+      average.empty() ? std::string("n/a") : fmt::format("{:.2f}", average.mean()), args.out,
+      args.out);
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app) {
+  auto args = std::make_shared<TrainArgs>();
+  auto* cmd = app.add_subcommand("train", "Train an agent on an environment and record the run");
+  cmd->add_option("--algo", args->algo, "Algorithm: qhd, tqhd or bqhd")->required();
+  cmd->add_option("--env", args->env, "Environment name (see `hdrl envs`)")->required();
+  auto* episodes = cmd->add_option("--episodes", args->episodes, "Stop after N finished episodes");
+  auto* steps = cmd->add_option("--steps", args->steps, "Stop after N environment steps");
+  episodes->excludes(steps);
+  cmd->add_option("--seed", args->seed, "Seed of the environment and the agent")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Output directory for episodes.csv and summary.json")
+      ->required();
+  cmd->add_option("--config", args->config_file, "TOML file of config keys");
+  cmd->add_option("--set", args->sets, "Override one config key: key=value (repeatable)");
+  cmd->add_option("--env-opt", args->env_opts, "Environment option: key=value (repeatable)");
+  cmd->add_flag("--overwrite", args->overwrite, "Replace a run already in --out");
+  cmd->footer("Config keys (TOML files and --set use the same names):\n" + describe_keys());
+  cmd->callback([args] {
+    if (!args->episodes && !args->steps) throw Error("train needs --episodes N or --steps N");
+    run(*args);
+  });
+}
+
+}  // namespace hdrl::cli

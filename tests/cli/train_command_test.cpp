@@ -1,0 +1,179 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <unistd.h>
+
+#include "../support/command.hpp"
+
+namespace hdrl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::run_hdrl;
+
+class TrainCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("hdrl-train-" + std::to_string(getpid()) + "-" + test->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string out(const std::string& name = "run") const { return (dir_ / name).string(); }
+  std::string write_file(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  static std::string read(const fs::path& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  // episodes.csv without its wall_seconds column.
+  static std::string without_wall_time(const std::string& csv) {
+    std::stringstream in(csv);
+    std::string line;
+    std::string result;
+    while (std::getline(in, line)) result += line.substr(0, line.rfind(',')) + "\n";
+    return result;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(TrainCommand, WritesEpisodesCsvAndSummaryJson) {
+  const auto result =
+      run_hdrl("train --algo bqhd --env CartPole-v1 --episodes 5 --seed 1 --set dim=256 --out " +
+               out());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const std::string csv = read(dir_ / "run" / "episodes.csv");
+  EXPECT_TRUE(csv.starts_with("episode,return,length,total_steps,wall_seconds\n1,"));
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 6);
+  const auto summary = nlohmann::json::parse(read(dir_ / "run" / "summary.json"));
+  for (const char* key : {"algo", "env", "seed", "episodes", "total_steps", "wall_seconds",
+                          "steps_per_second", "mean_return_last20", "config"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_EQ(summary["algo"], "bqhd");
+  EXPECT_EQ(summary["episodes"], 5);
+  EXPECT_EQ(summary["config"]["dim"], 256);
+  EXPECT_EQ(summary["config"]["obs_scale"], nlohmann::json::parse("[2.0, 2.0, 20.0, 3.0]"));
+  EXPECT_EQ(result.output.find('\r'), std::string::npos) << "progress noise on a pipe";
+}
+
+TEST_F(TrainCommand, TakesConfigFileAndSetsInThatOrder) {
+  const auto config = write_file("c.toml", "dim = 300\nprior_scale = 7.5\n");
+  const auto result = run_hdrl("train --algo tqhd --env Chain-10 --steps 200 --config " + config +
+                               " --set prior_scale=2 --out " + out());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto summary = nlohmann::json::parse(read(dir_ / "run" / "summary.json"));
+  EXPECT_EQ(summary["config"]["dim"], 300);
+  EXPECT_EQ(summary["config"]["prior_scale"], 2.0);
+  EXPECT_EQ(summary["total_steps"], 200);
+}
+
+TEST_F(TrainCommand, IsBitForBitRepeatableForTheSameSeed) {
+  for (const char* algo : {"qhd", "tqhd", "bqhd"}) {
+    const std::string args = std::string("train --algo ") + algo +
+                             " --env CartPole-v1 --steps 1500 --seed 5 --set dim=256 --out ";
+    ASSERT_EQ(run_hdrl(args + out(std::string(algo) + "-a")).exit_code, 0);
+    ASSERT_EQ(run_hdrl(args + out(std::string(algo) + "-b")).exit_code, 0);
+    const auto first = without_wall_time(read(dir_ / (std::string(algo) + "-a") / "episodes.csv"));
+    const auto second = without_wall_time(read(dir_ / (std::string(algo) + "-b") / "episodes.csv"));
+    EXPECT_GT(std::count(first.begin(), first.end(), '\n'), 5) << algo;
+    EXPECT_EQ(first, second) << algo;
+  }
+}
+
+TEST_F(TrainCommand, RefusesToOverwriteARunUnlessAsked) {
+  const std::string args = "train --algo bqhd --env Chain-10 --episodes 2 --set dim=64 --out " + out();
+  ASSERT_EQ(run_hdrl(args).exit_code, 0);
+  const std::string before = read(dir_ / "run" / "episodes.csv");
+  const auto again = run_hdrl(args);
+  EXPECT_NE(again.exit_code, 0);
+  EXPECT_THAT(again.output, HasSubstr("already holds a run"));
+  EXPECT_EQ(read(dir_ / "run" / "episodes.csv"), before);
+  EXPECT_EQ(run_hdrl(args + " --overwrite").exit_code, 0);
+}
+
+struct BadInput {
+  const char* name;
+  const char* arguments;
+  const char* message;
+};
+
+class TrainCommandRejects : public TrainCommand, public ::testing::WithParamInterface<BadInput> {};
+
+TEST_P(TrainCommandRejects, BadInputWithOneClearMessage) {
+  std::string arguments = GetParam().arguments;
+  const auto at = arguments.find("{dir}");
+  if (at != std::string::npos) arguments.replace(at, 5, dir_.string());
+  const auto result = run_hdrl(arguments);
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_THAT(result.output, HasSubstr(GetParam().message));
+  EXPECT_THAT(result.output, ::testing::Not(HasSubstr("internal error")));
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "episodes.csv")) << "wrote a run for bad input";
+}
+
+constexpr const char* kOk = "--env CartPole-v1 --episodes 2 --out {dir}/run";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, TrainCommandRejects,
+    ::testing::Values(
+        BadInput{"UnknownVerb", "frobnicate", "frobnicate"},
+        BadInput{"UnknownFlag", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --frob 1",
+                 "--frob"},
+        BadInput{"UnknownAlgo", "train --algo dqn9 --env CartPole-v1 --episodes 2 --out {dir}/run",
+                 "unknown algorithm 'dqn9'"},
+        BadInput{"UnknownEnv", "train --algo bqhd --env Pong-v5 --episodes 2 --out {dir}/run", "Pong-v5"},
+        BadInput{"NegativeEpisodes", "train --algo bqhd --env CartPole-v1 --episodes -3 --out {dir}/run",
+                 "--episodes must be positive"},
+        BadInput{"NoLimit", "train --algo bqhd --env CartPole-v1 --out {dir}/run", "--episodes N or --steps N"},
+        BadInput{"DimZero", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set dim=0",
+                 "'dim' = 0 is outside"},
+        BadInput{"MaskProbZero", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set mask_prob=0",
+                 "'mask_prob' = 0 is outside (0, 1]"},
+        BadInput{"MaskProbAboveOne", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set mask_prob=1.2",
+                 "'mask_prob' = 1.2"},
+        BadInput{"NegativePriorScale", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set prior_scale=-1",
+                 "'prior_scale' = -1"},
+        BadInput{"UnknownConfigKey", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set colour=red",
+                 "unknown config key 'colour'"},
+        BadInput{"MissingConfigFile", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --config {dir}/none.toml",
+                 "does not exist"},
+        BadInput{"ObsScaleOfWrongLength", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set obs_scale=1,2",
+                 "obs_scale has 2 values but the observation has 4"},
+        BadInput{"MalformedEnvOpt", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --env-opt novalue",
+                 "not of the form key=value"}),
+    [](const ::testing::TestParamInfo<BadInput>& param) { return std::string(param.param.name); });
+
+TEST_F(TrainCommand, RejectsMalformedTomlNamingTheFile) {
+  const auto config = write_file("bad.toml", "dim = = 3\n");
+  std::string arguments = std::string("train --algo bqhd ") + kOk + " --config " + config;
+  arguments.replace(arguments.find("{dir}"), 5, dir_.string());
+  const auto result = run_hdrl(arguments);
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_THAT(result.output, HasSubstr("bad.toml:1"));
+  EXPECT_THAT(result.output, HasSubstr("malformed TOML"));
+}
+
+TEST(HdrlCommand, HasHelpOnEveryVerb) {
+  for (const char* verb : {"train", "rollout", "envs"}) {
+    const auto result = run_hdrl(std::string(verb) + " --help");
+    EXPECT_EQ(result.exit_code, 0) << verb;
+    EXPECT_THAT(result.output, HasSubstr("Usage")) << verb;
+  }
+  EXPECT_THAT(run_hdrl("train --help").output, HasSubstr("mask_prob"));
+}
+
+}  // namespace
+}  // namespace hdrl

@@ -1,0 +1,32 @@
+#pragma once
+
+// Runs the built hdrl command in a shell and captures what it printed and how it exited.
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+namespace hdrl::testing {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+inline CommandResult run_hdrl(const std::string& arguments, const std::string& stdin_file = "") {
+  std::string command = std::string("'") + HDRL_COMMAND + "' " + arguments;
+  command += stdin_file.empty() ? " < /dev/null" : " < '" + stdin_file + "'";
+  command += " 2>&1";
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t count = 0;
+  while ((count = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), count);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+}  // namespace hdrl::testing
