@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+
+# hdc_bench: the encoder, the stacked Q-values and one training update at the paper's sizes,
+# beside the machine's single-core matrix-product throughput for the same shapes.
+add_executable(hdc_bench hdc_bench.cpp)
+target_link_libraries(hdc_bench PRIVATE hdrl::hdrl benchmark::benchmark_main hdrl_warnings hdrl_arch)

@@ -1,0 +1,135 @@
+// Throughput of the HDC kernels at the paper's sizes: BQHD (D = 2000, k = 10) and QHD
+// (D = 6000, k = 1), m = 2 actions, n = 4 observations (CartPole), minibatch B = 32.
+// The GEMM benchmarks give the machine's single-core matrix-product throughput on the same
+// shapes, the limit the training update is measured against.
+
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "hdrl/agents/hdc_agent.hpp"
+#include "hdrl/hdc/phasor_encoder.hpp"
+#include "hdrl/hdc/stacked_ensemble.hpp"
+
+namespace hdrl {
+namespace {
+
+constexpr int kObservationSize = 4;
+constexpr int kActions = 2;
+constexpr int kBatch = 32;
+
+RowMatrix random_states(int rows) {
+  Pcg64 rng(1);
+  RowMatrix states(rows, kObservationSize);
+  for (int r = 0; r < rows; ++r) {
+    for (int j = 0; j < kObservationSize; ++j) states(r, j) = static_cast<float>(rng.uniform(-1, 1));
+  }
+  return states;
+}
+
+void set_flops(benchmark::State& state, double flops_per_iteration) {
+  state.counters["FLOP/s"] = benchmark::Counter(
+      flops_per_iteration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// Args: dim, rows encoded at once (1 to act, 2B to train).
+void BM_Encode(benchmark::State& state) {
+  const auto dim = static_cast<int>(state.range(0));
+  const auto rows = static_cast<int>(state.range(1));
+  Pcg64 rng(0);
+  const PhasorEncoder encoder(kObservationSize, dim, true, {}, rng);
+  const RowMatrix states = random_states(rows);
+  RowMatrix features;
+  for (auto _ : state) {
+    encoder.encode(states, features);
+    benchmark::DoNotOptimize(features.data());
+  }
+  state.SetItemsProcessed(state.iterations() * rows);
+}
+BENCHMARK(BM_Encode)->Args({2000, 1})->Args({2000, 2 * kBatch})->Args({6000, 1})->Args({6000, 2 * kBatch});
+
+// Args: dim, members.
+void BM_QValuesOfAMinibatch(benchmark::State& state) {
+  const auto dim = static_cast<int>(state.range(0));
+  const auto members = static_cast<int>(state.range(1));
+  Pcg64 rng(0);
+  const PhasorEncoder encoder(kObservationSize, dim, true, {}, rng);
+  const StackedEnsemble ensemble(members, kActions, dim, ModelInit::normal, 5.0, rng);
+  RowMatrix features;
+  encoder.encode(random_states(kBatch), features);
+  RowMatrix q;
+  for (auto _ : state) {
+    ensemble.q_values(features, q);
+    benchmark::DoNotOptimize(q.data());
+  }
+  set_flops(state, 2.0 * kBatch * 2 * dim * members * kActions);
+}
+BENCHMARK(BM_QValuesOfAMinibatch)->Args({2000, 10})->Args({6000, 1});
+
+// One training update on an encoded minibatch: online Q, target Q, TD errors, masked update.
+void BM_TdUpdate(benchmark::State& state) {
+  const auto dim = static_cast<int>(state.range(0));
+  const auto members = static_cast<int>(state.range(1));
+  Pcg64 rng(0);
+  const PhasorEncoder encoder(kObservationSize, dim, true, {}, rng);
+  StackedEnsemble ensemble(members, kActions, dim, ModelInit::normal, 5.0, rng);
+  RowMatrix features;
+  RowMatrix next_features;
+  encoder.encode(random_states(kBatch), features);
+  encoder.encode(random_states(kBatch) * 0.5F, next_features);
+  std::vector<int> actions(kBatch);
+  for (int b = 0; b < kBatch; ++b) actions[static_cast<std::size_t>(b)] = b % kActions;
+  const std::vector<float> rewards(kBatch, 1.0F);
+  const std::vector<std::uint8_t> terminated(kBatch, 0);
+  const EncodedBatch batch{features, next_features, actions, rewards, terminated, nullptr};
+  for (auto _ : state) {
+    ensemble.td_update(batch, 1e-6F, 0.99F);
+    benchmark::DoNotOptimize(ensemble.weights().data());
+  }
+  set_flops(state, 3 * 2.0 * kBatch * 2 * dim * members * kActions);
+}
+BENCHMARK(BM_TdUpdate)->Args({2000, 10})->Args({6000, 1});
+
+// A whole agent step as `hdrl train` runs it: act (encode one state), store, one update
+// (sample, encode 2B states, Eq. 4 on every sub-model).
+void BM_AgentStep(benchmark::State& state) {
+  Config config = preset_for(state.range(0) == 0 ? "bqhd" : "qhd");
+  HdcAgent agent(config, kObservationSize, kActions, 0);
+  const RowMatrix states = random_states(256);
+  agent.on_episode_start();
+  for (int t = 0; t < kBatch; ++t) {
+    const std::span<const float> s(states.row(t).data(), kObservationSize);
+    agent.observe({s, t % kActions, 1.0, s, false, false});
+  }
+  int t = 0;
+  for (auto _ : state) {
+    const std::span<const float> s(states.row(t % 255).data(), kObservationSize);
+    const std::span<const float> next(states.row(t % 255 + 1).data(), kObservationSize);
+    const int action = agent.act(s);
+    agent.observe({s, action, 1.0, next, false, false});
+    ++t;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(state.range(0) == 0 ? "bqhd D=2000 k=10" : "qhd D=6000 k=1");
+}
+BENCHMARK(BM_AgentStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// The machine's single-core float GEMM throughput: the training update's shape
+// (B x 2D times 2D x km) and a large square product for the peak.
+void BM_Gemm(benchmark::State& state) {
+  const auto rows = state.range(0);
+  const auto inner = state.range(1);
+  const auto cols = state.range(2);
+  const RowMatrix a = RowMatrix::Random(rows, inner);
+  const RowMatrix b = RowMatrix::Random(cols, inner);
+  RowMatrix c(rows, cols);
+  for (auto _ : state) {
+    c.noalias() = a * b.transpose();
+    benchmark::DoNotOptimize(c.data());
+  }
+  set_flops(state, 2.0 * static_cast<double>(rows * inner * cols));
+}
+BENCHMARK(BM_Gemm)->Args({kBatch, 4000, 20})->Args({kBatch, 12000, 2})->Args({512, 512, 512});
+
+}  // namespace
+}  // namespace hdrl

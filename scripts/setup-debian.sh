@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that hdrl's build, tests, benchmarks and plots need.
+# Idempotent and non-interactive; skips apt entirely when everything is already there.
+set -euo pipefail
+
+packages=(
+  g++ cmake make                 # C++20 toolchain (g++ 12) and CMake presets
+  libeigen3-dev                  # dense math, vectorised sin/cos and matrix products
+  libcli11-dev                   # the hdrl command line
+  libtomlplusplus-dev            # TOML config files
+  nlohmann-json3-dev             # summary.json, rollout JSON lines
+  libfmt-dev                     # formatting (g++ 12 has no std::format)
+  libgtest-dev libgmock-dev      # the test suite
+  libbenchmark-dev               # micro-benchmarks
+  python3 python3-matplotlib     # learning-curve plots
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+    missing+=("$package")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+
+as_root=()
+[ "$(id -u)" -eq 0 ] || as_root=(sudo)
+echo "setup: installing ${missing[*]}"
+"${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+"${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+  "${missing[@]}"
