@@ -1,0 +1,2 @@
+hdrl_test(config_test config_test.cpp)
+hdrl_test(rng_test rng_test.cpp)
