@@ -20,9 +20,14 @@ struct EnvInfo {
 };
 
 // Throws hdrl::Error naming the problem for an unknown name or an unknown or bad option.
+// The environment comes wrapped as Gymnasium's make() wraps it: step before the first reset is
+// an error, and the time limit truncates. reset() without a seed continues the generator; a
+// generator that was never seeded starts from seed 0 (Gymnasium would use OS entropy), so that
+// every run is reproducible.
 std::unique_ptr<Env> make_env(const std::string& name, const EnvOptions& options = {});
 
-// Every registered name (Chain-N listed once, as "Chain-N").
+// Every registered name (Chain-N listed once, as "Chain-N": its sizes depend on N, so its
+// observation_size is 0 and its time_limit nullopt; the description says how they follow from N).
 std::vector<EnvInfo> registered_envs();
 
 }  // namespace hdrl

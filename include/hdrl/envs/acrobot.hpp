@@ -1,0 +1,45 @@
+#pragma once
+
+// Gymnasium 1.4's AcrobotEnv, bit for bit: RK4 on float64, float32 observation of cos/sin.
+
+#include <array>
+#include <optional>
+
+#include "hdrl/env.hpp"
+#include "hdrl/rng.hpp"
+
+namespace hdrl {
+
+struct AcrobotConfig {
+  // Gymnasium's book_or_nips: "book" (Sutton and Barto's equation) or "nips" (the paper's,
+  // without the dtheta1^2 term).
+  enum class Dynamics { book, nips };
+  Dynamics dynamics = Dynamics::book;
+};
+
+class Acrobot final : public Env {
+ public:
+  explicit Acrobot(AcrobotConfig config = {});
+
+  // Draws the state from uniform(-0.1, 0.1) rounded to float32, as Gymnasium does. Without a
+  // seed the generator continues; before the first seed it is seeded with 0.
+  Observation reset(std::optional<std::uint64_t> seed = std::nullopt) override;
+  StepResult step(int action) override;
+
+  const BoxSpace& observation_space() const override { return observation_space_; }
+  const DiscreteSpace& action_space() const override { return action_space_; }
+
+  // [theta1, theta2, dtheta1, dtheta2]
+  std::vector<double> state() const override;
+  void set_state(std::span<const double> state) override;
+  Observation observe() const override;
+
+ private:
+  AcrobotConfig config_;
+  BoxSpace observation_space_;
+  DiscreteSpace action_space_{3};
+  std::optional<Pcg64> rng_;
+  std::array<double, 4> state_{};
+};
+
+}  // namespace hdrl

@@ -1,0 +1,42 @@
+#pragma once
+
+// Gymnasium 1.4's MountainCarEnv (discrete actions), bit for bit.
+
+#include <optional>
+
+#include "hdrl/env.hpp"
+#include "hdrl/rng.hpp"
+
+namespace hdrl {
+
+struct MountainCarConfig {
+  // The episode terminates at position >= 0.5 once the velocity is at least this.
+  double goal_velocity = 0.0;
+};
+
+class MountainCar final : public Env {
+ public:
+  explicit MountainCar(MountainCarConfig config = {});
+
+  // Draws the position from uniform(-0.6, -0.4) with velocity 0, as Gymnasium does. Without a
+  // seed the generator continues; before the first seed it is seeded with 0.
+  Observation reset(std::optional<std::uint64_t> seed = std::nullopt) override;
+  StepResult step(int action) override;
+
+  const BoxSpace& observation_space() const override { return observation_space_; }
+  const DiscreteSpace& action_space() const override { return action_space_; }
+
+  // [position, velocity]
+  std::vector<double> state() const override;
+  void set_state(std::span<const double> state) override;
+  Observation observe() const override;
+
+ private:
+  MountainCarConfig config_;
+  BoxSpace observation_space_;
+  DiscreteSpace action_space_{3};
+  std::optional<Pcg64> rng_;
+  double position_ = 0.0, velocity_ = 0.0;
+};
+
+}  // namespace hdrl

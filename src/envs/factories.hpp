@@ -1,0 +1,20 @@
+#pragma once
+
+// The factories the registry's table points to. Each reads its environment's options (errors
+// name `name`, the registered name the user asked for) and returns the environment without a
+// time limit; the registry adds that.
+
+#include <memory>
+#include <string>
+
+#include "hdrl/env.hpp"
+
+namespace hdrl::envs_detail {
+
+std::unique_ptr<Env> make_cartpole(const std::string& name, const EnvOptions& options);
+std::unique_ptr<Env> make_acrobot(const std::string& name, const EnvOptions& options);
+std::unique_ptr<Env> make_mountain_car(const std::string& name, const EnvOptions& options);
+// n is the length parsed from "Chain-N"; Chain takes no options.
+std::unique_ptr<Env> make_chain(const std::string& name, int n, const EnvOptions& options);
+
+}  // namespace hdrl::envs_detail

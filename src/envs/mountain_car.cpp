@@ -1,0 +1,70 @@
+#include "hdrl/envs/mountain_car.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "checks.hpp"
+#include "factories.hpp"
+#include "option_reader.hpp"
+
+namespace hdrl {
+namespace {
+
+constexpr const char* kName = "MountainCar-v0";
+
+constexpr double kMinPosition = -1.2;
+constexpr double kMaxPosition = 0.6;
+constexpr double kMaxSpeed = 0.07;
+constexpr double kGoalPosition = 0.5;
+constexpr double kForce = 0.001;
+constexpr double kGravity = 0.0025;
+
+}  // namespace
+
+MountainCar::MountainCar(MountainCarConfig config) : config_(config) {
+  observation_space_.low = {static_cast<float>(kMinPosition), static_cast<float>(-kMaxSpeed)};
+  observation_space_.high = {static_cast<float>(kMaxPosition), static_cast<float>(kMaxSpeed)};
+}
+
+Observation MountainCar::reset(std::optional<std::uint64_t> seed) {
+  Pcg64& rng = envs_detail::reset_generator(rng_, seed);
+  position_ = rng.uniform(-0.6, -0.4);
+  velocity_ = 0.0;
+  return observe();
+}
+
+StepResult MountainCar::step(int action) {
+  envs_detail::check_action(action_space_, action, kName);
+  // Gymnasium sums the bracket before adding it to the velocity.
+  velocity_ = velocity_ + ((action - 1) * kForce + std::cos(3 * position_) * (-kGravity));
+  velocity_ = std::clamp(velocity_, -kMaxSpeed, kMaxSpeed);
+  position_ = position_ + velocity_;
+  position_ = std::clamp(position_, kMinPosition, kMaxPosition);
+  // The car stops dead against the left wall.
+  if (position_ == kMinPosition && velocity_ < 0) velocity_ = 0.0;
+  const bool terminated = position_ >= kGoalPosition && velocity_ >= config_.goal_velocity;
+  return {observe(), -1.0, terminated, false};
+}
+
+std::vector<double> MountainCar::state() const { return {position_, velocity_}; }
+
+void MountainCar::set_state(std::span<const double> state) {
+  envs_detail::check_state_size(state, 2, kName);
+  position_ = state[0];
+  velocity_ = state[1];
+}
+
+Observation MountainCar::observe() const {
+  return {static_cast<float>(position_), static_cast<float>(velocity_)};
+}
+
+std::unique_ptr<Env> envs_detail::make_mountain_car(const std::string& name,
+                                                    const EnvOptions& options) {
+  OptionReader reader(name, options);
+  MountainCarConfig config;
+  config.goal_velocity = reader.take_double("goal_velocity", 0.0);
+  reader.finish();
+  return std::make_unique<MountainCar>(config);
+}
+
+}  // namespace hdrl

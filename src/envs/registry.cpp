@@ -1,0 +1,108 @@
+#include "hdrl/envs/registry.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <functional>
+#include <string_view>
+
+#include "factories.hpp"
+#include "hdrl/envs/wrappers.hpp"
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+namespace {
+
+// Builds the environment without its time limit; `name` is the registered name, for errors.
+using Factory = std::function<std::unique_ptr<Env>(const std::string& name, const EnvOptions&)>;
+
+struct Registration {
+  std::string name;
+  int time_limit;
+  std::string description;
+  Factory make;
+};
+
+// Acrobot-sparse's reward on reaching the goal (algorithms spec, section 6).
+constexpr double kSparseGoalReward = 100.0;
+
+// One line per environment. A new environment adds its factory to factories.hpp and a line here.
+const std::vector<Registration>& registrations() {
+  static const std::vector<Registration> table{
+      {"CartPole-v1", 500,
+       "Gymnasium's CartPole-v1; options sutton_barto_reward, kinematics_integrator",
+       envs_detail::make_cartpole},
+      {"CartPole-long", 2000, "CartPole-v1 with the paper's longer episodes; CartPole-v1's options",
+       envs_detail::make_cartpole},
+      {"Acrobot-v1", 500, "Gymnasium's Acrobot-v1; option book_or_nips", envs_detail::make_acrobot},
+      {"Acrobot-sparse", 250,
+       "Acrobot-v1 paying 0 per step and +100 at the goal; option book_or_nips",
+       [](const std::string& name, const EnvOptions& options) -> std::unique_ptr<Env> {
+         return std::make_unique<SparseReward>(envs_detail::make_acrobot(name, options),
+                                               kSparseGoalReward);
+       }},
+      {"MountainCar-v0", 200, "Gymnasium's MountainCar-v0; option goal_velocity",
+       envs_detail::make_mountain_car},
+  };
+  return table;
+}
+
+constexpr std::string_view kChainPrefix = "Chain-";
+// Far beyond any chain the paper studies; keeps N + 8 and the observation's size sane.
+constexpr int kMaxChainLength = 1'000'000;
+
+// Chain-N: N states, N + 8 steps (see chain.hpp for why N + 8).
+int chain_time_limit(int n) { return n + 8; }
+
+int parse_chain_length(const std::string& name) {
+  const std::string_view digits = std::string_view(name).substr(kChainPrefix.size());
+  int n = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
+  if (digits.empty() || error != std::errc{} || end != digits.data() + digits.size()) {
+    throw Error(fmt::format("'{}' is not Chain-N with N a whole number, such as Chain-20", name));
+  }
+  if (n < 2 || n > kMaxChainLength) {
+    throw Error(fmt::format("{}: a chain has 2 to {} states, got {}", name, kMaxChainLength, n));
+  }
+  return n;
+}
+
+std::unique_ptr<Env> with_limits(std::unique_ptr<Env> env, const std::string& name,
+                                 int time_limit) {
+  return std::make_unique<TimeLimit>(std::make_unique<OrderEnforcing>(std::move(env), name),
+                                     time_limit);
+}
+
+}  // namespace
+
+std::unique_ptr<Env> make_env(const std::string& name, const EnvOptions& options) {
+  for (const auto& registration : registrations()) {
+    if (registration.name == name) {
+      return with_limits(registration.make(name, options), name, registration.time_limit);
+    }
+  }
+  if (name.starts_with(kChainPrefix)) {
+    const int n = parse_chain_length(name);
+    return with_limits(envs_detail::make_chain(name, n, options), name, chain_time_limit(n));
+  }
+  std::string known;
+  for (const auto& info : registered_envs()) known += (known.empty() ? "" : ", ") + info.name;
+  throw Error(fmt::format("unknown environment '{}' (known: {})", name, known));
+}
+
+std::vector<EnvInfo> registered_envs() {
+  std::vector<EnvInfo> infos;
+  for (const auto& registration : registrations()) {
+    const auto env = registration.make(registration.name, {});
+    infos.push_back({registration.name, env->observation_space().size(), env->action_space().n,
+                     registration.time_limit, registration.description});
+  }
+  // The chain's sizes depend on N, so the family is listed with observation_size 0 and no fixed
+  // time limit; the description says how they follow from N.
+  infos.push_back({"Chain-N", 0, 2, std::nullopt,
+                   "N >= 2 states in a row (Chain-10, Chain-20, ...); observation of size N, "
+                   "N + 8 steps"});
+  return infos;
+}
+
+}  // namespace hdrl

@@ -1,0 +1,62 @@
+#include "hdrl/envs/wrappers.hpp"
+
+#include <fmt/format.h>
+
+#include <utility>
+
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+
+EnvWrapper::EnvWrapper(std::unique_ptr<Env> inner) : inner_(std::move(inner)) {
+  if (!inner_) throw Error("a wrapper needs an environment to wrap");
+}
+
+Observation EnvWrapper::reset(std::optional<std::uint64_t> seed) { return inner_->reset(seed); }
+StepResult EnvWrapper::step(int action) { return inner_->step(action); }
+const BoxSpace& EnvWrapper::observation_space() const { return inner_->observation_space(); }
+const DiscreteSpace& EnvWrapper::action_space() const { return inner_->action_space(); }
+std::vector<double> EnvWrapper::state() const { return inner_->state(); }
+void EnvWrapper::set_state(std::span<const double> state) { inner_->set_state(state); }
+Observation EnvWrapper::observe() const { return inner_->observe(); }
+
+TimeLimit::TimeLimit(std::unique_ptr<Env> inner, int max_steps)
+    : EnvWrapper(std::move(inner)), max_steps_(max_steps) {
+  if (max_steps < 1) throw Error(fmt::format("a time limit must be at least 1, got {}", max_steps));
+}
+
+Observation TimeLimit::reset(std::optional<std::uint64_t> seed) {
+  elapsed_steps_ = 0;
+  return EnvWrapper::reset(seed);
+}
+
+StepResult TimeLimit::step(int action) {
+  StepResult result = EnvWrapper::step(action);
+  ++elapsed_steps_;
+  if (elapsed_steps_ >= max_steps_) result.truncated = true;
+  return result;
+}
+
+SparseReward::SparseReward(std::unique_ptr<Env> inner, double goal_reward)
+    : EnvWrapper(std::move(inner)), goal_reward_(goal_reward) {}
+
+StepResult SparseReward::step(int action) {
+  StepResult result = EnvWrapper::step(action);
+  result.reward = result.terminated ? goal_reward_ : 0.0;
+  return result;
+}
+
+OrderEnforcing::OrderEnforcing(std::unique_ptr<Env> inner, std::string name)
+    : EnvWrapper(std::move(inner)), name_(std::move(name)) {}
+
+Observation OrderEnforcing::reset(std::optional<std::uint64_t> seed) {
+  has_reset_ = true;
+  return EnvWrapper::reset(seed);
+}
+
+StepResult OrderEnforcing::step(int action) {
+  if (!has_reset_) throw Error(fmt::format("{}: step before the first reset", name_));
+  return EnvWrapper::step(action);
+}
+
+}  // namespace hdrl
