@@ -1,0 +1,2 @@
+hdrl_test(train_command_test train_command_test.cpp)
+hdrl_test(rollout_command_test rollout_test.cpp)
