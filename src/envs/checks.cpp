@@ -6,16 +6,17 @@
 
 namespace hdrl::envs_detail {
 
-void check_action(const DiscreteSpace& space, std::int64_t action, std::string_view env_name) {
-  if (action >= 0 && action < space.n) return;
+std::string describe_actions(const DiscreteSpace& space) {
+  if (space.n > 3) return fmt::format("{{0, ..., {}}}", space.n - 1);
   std::string actions;
-  if (space.n <= 3) {
-    for (int a = 0; a < space.n; ++a) actions += fmt::format("{}{}", a == 0 ? "" : ", ", a);
-  } else {
-    actions = fmt::format("0, ..., {}", space.n - 1);
-  }
-  throw Error(
-      fmt::format("action {} is outside {}'s action space {{{}}}", action, env_name, actions));
+  for (int a = 0; a < space.n; ++a) actions += fmt::format("{}{}", a == 0 ? "" : ", ", a);
+  return "{" + actions + "}";
+}
+
+void check_action(const DiscreteSpace& space, int action, std::string_view env_name) {
+  if (action >= 0 && action < space.n) return;
+  throw Error(fmt::format("action {} is outside {}'s action space {}", action, env_name,
+                          describe_actions(space)));
 }
 
 void check_state_size(std::span<const double> state, std::size_t expected,

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "hdrl/env.hpp"
@@ -13,8 +14,11 @@
 
 namespace hdrl::envs_detail {
 
+// "{0, 1}", "{0, 1, 2}", or "{0, ..., n-1}" for larger spaces.
+std::string describe_actions(const DiscreteSpace& space);
+
 // Throws hdrl::Error("action 5 is outside CartPole-v1's action space {0, 1}").
-void check_action(const DiscreteSpace& space, std::int64_t action, std::string_view env_name);
+void check_action(const DiscreteSpace& space, int action, std::string_view env_name);
 
 // Throws hdrl::Error("CartPole-v1's state has 4 values, got 3").
 void check_state_size(std::span<const double> state, std::size_t expected,

@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cmath>
 #include <istream>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
@@ -95,13 +94,14 @@ int read_action(const json& step, const DiscreteSpace& space, const std::string&
   if (!action->is_number_integer()) {
     throw Error(fmt::format("action {} is not an integer", action->dump()));
   }
-  const std::int64_t value =
-      action->is_number_unsigned()
-          ? static_cast<std::int64_t>(std::min<std::uint64_t>(
-                action->get<std::uint64_t>(), std::numeric_limits<std::int64_t>::max()))
-          : action->get<std::int64_t>();
-  envs_detail::check_action(space, value, env_name);
-  return static_cast<int>(value);
+  // nlohmann reads every non-negative integer as unsigned, and a negative one is outside.
+  const bool inside = action->is_number_unsigned() &&
+                      action->get<std::uint64_t>() < static_cast<std::uint64_t>(space.n);
+  if (!inside) {
+    throw Error(fmt::format("action {} is outside {}'s action space {}", action->dump(), env_name,
+                            envs_detail::describe_actions(space)));
+  }
+  return action->get<int>();
 }
 
 // One episode: reset, optional state overwrite, the actions; the output line without newline.

@@ -117,6 +117,8 @@ TEST(RolloutErrors, AnActionOutOfRangeNamesTheLineTheStepAndTheSpace) {
   EXPECT_THAT(failed_rollout("Acrobot-sparse", R"({"seed": 0, "steps": [{"action": 99999999999}]})")
                   .message,
               HasSubstr("action 99999999999 is outside Acrobot-sparse's action space {0, 1, 2}"));
+  EXPECT_THAT(failed_rollout("Chain-5", R"({"seed": 0, "steps": [{"action": -1}]})").message,
+              HasSubstr("action -1 is outside Chain-5's action space {0, 1}"));
 }
 
 TEST(RolloutErrors, ANonIntegerActionIsNamed) {
