@@ -78,7 +78,8 @@ void BM_TdUpdate(benchmark::State& state) {
   encoder.encode(random_states(kBatch), features);
   encoder.encode(random_states(kBatch) * 0.5F, next_features);
   std::vector<int> actions(kBatch);
-  for (int b = 0; b < kBatch; ++b) actions[static_cast<std::size_t>(b)] = b % kActions;
+  // Grouped by action, as ReplayBuffer::sample hands them over.
+  for (int b = 0; b < kBatch; ++b) actions[static_cast<std::size_t>(b)] = b * kActions / kBatch;
   const std::vector<float> rewards(kBatch, 1.0F);
   const std::vector<std::uint8_t> terminated(kBatch, 0);
   const EncodedBatch batch{features, next_features, actions, rewards, terminated, nullptr};
@@ -86,7 +87,8 @@ void BM_TdUpdate(benchmark::State& state) {
     ensemble.td_update(batch, 1e-6F, 0.99F);
     benchmark::DoNotOptimize(ensemble.weights().data());
   }
-  set_flops(state, 3 * 2.0 * kBatch * 2 * dim * members * kActions);
+  // Online Q and the update touch only the taken action's rows; the target needs all m.
+  set_flops(state, (2.0 + kActions) * kBatch * 2 * dim * members * 2);
 }
 BENCHMARK(BM_TdUpdate)->Args({2000, 10})->Args({6000, 1});
 

@@ -1,5 +1,6 @@
 #include "hdrl/hdc/stacked_ensemble.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 #include "hdrl/error.hpp"
@@ -38,31 +39,50 @@ void StackedEnsemble::q_values(const RowMatrix& features, RowMatrix& out) const 
 
 Vector StackedEnsemble::member_q_values(int member,
                                         const Eigen::Ref<const Eigen::RowVectorXf>& feature) const {
-  const auto rows = weights_.middleRows(Eigen::Index{member} * actions_, actions_);
-  return (rows * feature.transpose()) / static_cast<float>(dim_);
+  Vector q(actions_);
+  for (int a = 0; a < actions_; ++a) q(a) = weights_.row(row(member, a)).dot(feature);
+  return q / static_cast<float>(dim_);
 }
 
 void StackedEnsemble::td_update(const EncodedBatch& batch, float learning_rate, float gamma) {
   const Eigen::Index batch_size = batch.features.rows();
   const float inv_dim = 1.0F / static_cast<float>(dim_);
-  online_q_.noalias() = batch.features * weights_.transpose();
+  const Eigen::Index k = members_;
+  // Runs of samples with the same action: each run needs only that action's k rows.
+  auto for_each_action_run = [&](auto&& body) {
+    for (Eigen::Index start = 0; start < batch_size;) {
+      const int action = batch.actions[static_cast<std::size_t>(start)];
+      Eigen::Index end = start + 1;
+      while (end < batch_size && batch.actions[static_cast<std::size_t>(end)] == action) ++end;
+      body(action, start, end - start);
+      start = end;
+    }
+  };
+
+  // Every estimate uses the model as it stands before the update.
+  online_q_.resize(batch_size, k);
+  for_each_action_run([&](int action, Eigen::Index start, Eigen::Index length) {
+    online_q_.middleRows(start, length).noalias() =
+        batch.features.middleRows(start, length) * weights_.middleRows(action * k, k).transpose();
+  });
   target_q_.noalias() = batch.next_features * target_weights_.transpose();
 
-  coefficients_.setZero(weights_.rows(), batch_size);
+  coefficients_.resize(k, batch_size);
   for (Eigen::Index b = 0; b < batch_size; ++b) {
-    const int action = batch.actions[static_cast<std::size_t>(b)];
     const float reward = batch.rewards[static_cast<std::size_t>(b)];
     const bool terminal = batch.terminated[static_cast<std::size_t>(b)] != 0;
-    for (int i = 0; i < members_; ++i) {
-      const Eigen::Index first = Eigen::Index{i} * actions_;
-      const float estimate = online_q_(b, first + action) * inv_dim;
-      const float bootstrap =
-          terminal ? 0.0F : gamma * target_q_.row(b).segment(first, actions_).maxCoeff() * inv_dim;
+    for (Eigen::Index i = 0; i < k; ++i) {
+      float best_next = target_q_(b, i);
+      for (Eigen::Index a = 1; a < actions_; ++a) best_next = std::max(best_next, target_q_(b, a * k + i));
+      const float target = reward + (terminal ? 0.0F : gamma * best_next * inv_dim);
       const float mask = batch.masks == nullptr ? 1.0F : (*batch.masks)(b, i);
-      coefficients_(first + action, b) = learning_rate * mask * (reward + bootstrap - estimate);
+      coefficients_(i, b) = learning_rate * mask * (target - online_q_(b, i) * inv_dim);
     }
   }
-  weights_.noalias() += coefficients_ * batch.features;
+  for_each_action_run([&](int action, Eigen::Index start, Eigen::Index length) {
+    weights_.middleRows(action * k, k).noalias() +=
+        coefficients_.middleCols(start, length) * batch.features.middleRows(start, length);
+  });
 }
 
 void StackedEnsemble::sync_target() { target_weights_ = weights_; }

@@ -57,8 +57,13 @@ void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
   out.rewards.resize(count);
   out.terminated.resize(count);
   out.masks.resize(batch_size, members_);
+  sampled_.resize(count);
+  for (auto& index : sampled_) index = static_cast<int>(rng.integers(0, size_));
+  std::stable_sort(sampled_.begin(), sampled_.end(), [this](int left, int right) {
+    return actions_[static_cast<std::size_t>(left)] < actions_[static_cast<std::size_t>(right)];
+  });
   for (int b = 0; b < batch_size; ++b) {
-    const auto index = static_cast<int>(rng.integers(0, size_));
+    const int index = sampled_[static_cast<std::size_t>(b)];
     const auto slot = static_cast<std::size_t>(index);
     const auto row = static_cast<std::size_t>(b);
     out.states.row(b) = states_.row(index);

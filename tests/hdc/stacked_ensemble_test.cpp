@@ -20,12 +20,13 @@ constexpr int kActions = 2;
 constexpr int kDim = 64;
 constexpr int kBatch = 6;
 
-ReferenceModel to_complex(const RowMatrix& weights) {
+ReferenceModel to_complex(const StackedEnsemble& ensemble, const RowMatrix& weights) {
   ReferenceModel model(kMembers, std::vector<std::vector<Complex>>(kActions));
   for (int i = 0; i < kMembers; ++i) {
     for (int a = 0; a < kActions; ++a) {
       for (int d = 0; d < kDim; ++d) {
-        model[i][a].emplace_back(weights(i * kActions + a, d), weights(i * kActions + a, kDim + d));
+        const auto r = ensemble.row(i, a);
+        model[i][a].emplace_back(weights(r, d), weights(r, kDim + d));
       }
     }
   }
@@ -85,13 +86,13 @@ TEST(StackedEnsemble, QValuesOfAMinibatchMatchEq5ForEverySubModelAndAction) {
   Fixture f;
   RowMatrix q;
   f.ensemble.q_values(f.features, q);
-  const auto model = to_complex(f.ensemble.weights());
+  const auto model = to_complex(f.ensemble, f.ensemble.weights());
   ASSERT_EQ(q.rows(), kBatch);
   ASSERT_EQ(q.cols(), kMembers * kActions);
   for (int b = 0; b < kBatch; ++b) {
     for (int i = 0; i < kMembers; ++i) {
       for (int a = 0; a < kActions; ++a) {
-        EXPECT_NEAR(q(b, i * kActions + a), reference_q(hypervector(f.features, b), model[i][a]),
+        EXPECT_NEAR(q(b, f.ensemble.row(i, a)), reference_q(hypervector(f.features, b), model[i][a]),
                     1e-5);
       }
     }
@@ -104,7 +105,7 @@ TEST(StackedEnsemble, OneSubModelsQValuesMatchTheStackedOnes) {
   f.ensemble.q_values(f.features, q);
   for (int i = 0; i < kMembers; ++i) {
     const Vector member = f.ensemble.member_q_values(i, f.features.row(2));
-    for (int a = 0; a < kActions; ++a) EXPECT_NEAR(member(a), q(2, i * kActions + a), 1e-6);
+    for (int a = 0; a < kActions; ++a) EXPECT_NEAR(member(a), q(2, f.ensemble.row(i, a)), 1e-6);
   }
 }
 
@@ -112,8 +113,8 @@ TEST(StackedEnsemble, TdUpdateMatchesThePerSamplePerSubModelEquation) {
   Fixture f;
   constexpr double kLearningRate = 0.05;
   constexpr double kGamma = 0.99;
-  const auto online = to_complex(f.ensemble.weights());
-  const auto target = to_complex(f.ensemble.target_weights());
+  const auto online = to_complex(f.ensemble, f.ensemble.weights());
+  const auto target = to_complex(f.ensemble, f.ensemble.target_weights());
   auto expected = online;
   for (int b = 0; b < kBatch; ++b) {
     const auto s = hypervector(f.features, b);
@@ -129,7 +130,7 @@ TEST(StackedEnsemble, TdUpdateMatchesThePerSamplePerSubModelEquation) {
   }
   f.ensemble.td_update(f.batch(&f.masks), static_cast<float>(kLearningRate),
                        static_cast<float>(kGamma));
-  const auto updated = to_complex(f.ensemble.weights());
+  const auto updated = to_complex(f.ensemble, f.ensemble.weights());
   for (int i = 0; i < kMembers; ++i) {
     for (int a = 0; a < kActions; ++a) {
       for (int d = 0; d < kDim; ++d) {
@@ -147,9 +148,11 @@ TEST(StackedEnsemble, LeavesASubModelUntouchedWhereItsMaskIsZero) {
   const RowMatrix before = f.ensemble.weights();
   f.ensemble.td_update(f.batch(&masks), 0.05F, 0.99F);
   const RowMatrix& after = f.ensemble.weights();
-  EXPECT_EQ(after.middleRows(1 * kActions, kActions), before.middleRows(1 * kActions, kActions));
-  EXPECT_NE(after.middleRows(0, kActions), before.middleRows(0, kActions));
-  EXPECT_NE(after.middleRows(2 * kActions, kActions), before.middleRows(2 * kActions, kActions));
+  for (int a = 0; a < kActions; ++a) {
+    EXPECT_EQ(after.row(f.ensemble.row(1, a)), before.row(f.ensemble.row(1, a)));
+    EXPECT_NE(after.row(f.ensemble.row(0, a)), before.row(f.ensemble.row(0, a)));
+    EXPECT_NE(after.row(f.ensemble.row(2, a)), before.row(f.ensemble.row(2, a)));
+  }
 }
 
 TEST(StackedEnsemble, DoesNotBootstrapFromATerminalNextState) {
@@ -165,10 +168,11 @@ TEST(StackedEnsemble, DoesNotBootstrapFromATerminalNextState) {
   const RowMatrix before = f.ensemble.weights();
   f.ensemble.td_update({s, s_next, action, reward, terminal, nullptr}, 0.1F, 0.99F);
   for (int i = 0; i < kMembers; ++i) {
-    const float step = 0.1F * (3.0F - q(0, i * kActions + 1));
-    const RowMatrix expected = before.row(i * kActions + 1) + step * s.row(0);
-    EXPECT_TRUE(f.ensemble.weights().row(i * kActions + 1).isApprox(expected.row(0), 1e-5F));
-    EXPECT_EQ(f.ensemble.weights().row(i * kActions), before.row(i * kActions));
+    const auto taken = f.ensemble.row(i, 1);
+    const float step = 0.1F * (3.0F - q(0, taken));
+    const RowMatrix expected = before.row(taken) + step * s.row(0);
+    EXPECT_TRUE(f.ensemble.weights().row(taken).isApprox(expected.row(0), 1e-5F));
+    EXPECT_EQ(f.ensemble.weights().row(f.ensemble.row(i, 0)), before.row(f.ensemble.row(i, 0)));
   }
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 
-// k HDC sub-models x m actions, stacked in one (k*m) x 2D real matrix so that all of them are
-// evaluated and trained in the same matrix products (spec sections 3-4). Row i*m + a holds
-// [Re | Im] of sub-model i's hypervector for action a. QHD is the case k = 1 without prior.
+// k HDC sub-models x m actions, stacked in one (m*k) x 2D real matrix so that all of them are
+// evaluated and trained in the same matrix products (spec sections 3-4). Row a*k + i (see row())
+// holds [Re | Im] of sub-model i's hypervector for action a: action-major, so that the k rows of
+// one action are one block. QHD is the case k = 1 without prior.
 
 #include <cstdint>
 #include <span>
@@ -14,7 +15,9 @@ namespace hdrl {
 
 enum class ModelInit { normal, zero };
 
-// A minibatch whose states are already encoded (B rows of [cos | sin] features).
+// A minibatch whose states are already encoded (B rows of [cos | sin] features). Samples that
+// took the same action should be adjacent (ReplayBuffer::sample groups them): the update then
+// runs one product per action instead of one per run of equal actions.
 struct EncodedBatch {
   Eigen::Ref<const RowMatrix> features;       // B x 2D, states s
   Eigen::Ref<const RowMatrix> next_features;  // B x 2D, next states s'
@@ -33,7 +36,12 @@ class StackedEnsemble {
   int actions() const { return actions_; }
   int dim() const { return dim_; }
 
-  // Eq. 5 for every (sub-model, action) pair: out is B x (k*m), column i*m + a.
+  // The row of weights() that holds sub-model `member`'s hypervector for `action`.
+  Eigen::Index row(int member, int action) const {
+    return Eigen::Index{action} * members_ + member;
+  }
+
+  // Eq. 5 for every (sub-model, action) pair: out is B x (m*k), column row(i, a).
   void q_values(const RowMatrix& features, RowMatrix& out) const;
   // Eq. 5 for one sub-model and one encoded state (1 x 2D): its m action values.
   Vector member_q_values(int member, const Eigen::Ref<const Eigen::RowVectorXf>& feature) const;
@@ -61,9 +69,9 @@ class StackedEnsemble {
   RowMatrix weights_;
   RowMatrix target_weights_;
   // Scratch of td_update, kept to avoid allocations on the hot path.
-  RowMatrix online_q_;
-  RowMatrix target_q_;
-  RowMatrix coefficients_;
+  RowMatrix online_q_;      // B x k: Q_i(S_b, a_b)
+  RowMatrix target_q_;      // B x (m*k)
+  RowMatrix coefficients_;  // k x B
 };
 
 }  // namespace hdrl

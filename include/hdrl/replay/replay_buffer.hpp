@@ -29,7 +29,8 @@ class ReplayBuffer {
   // A full buffer overwrites its oldest transition. mask_rng is used only when mask_prob < 1.
   void add(std::span<const float> state, int action, double reward,
            std::span<const float> next_state, bool terminated, Pcg64& mask_rng);
-  // Uniform with replacement.
+  // Uniform with replacement, the samples grouped by action (a minibatch is a multiset, and
+  // grouped samples let the update run one matrix product per action).
   void sample(int batch_size, Pcg64& rng, Minibatch& out) const;
 
   int size() const { return size_; }
@@ -51,6 +52,7 @@ class ReplayBuffer {
   std::vector<float> rewards_;
   std::vector<std::uint8_t> terminated_;
   std::vector<std::uint8_t> masks_;  // capacity x k
+  mutable std::vector<int> sampled_;  // scratch of sample()
 };
 
 }  // namespace hdrl
