@@ -40,7 +40,7 @@ constexpr std::size_t kAverageWindow = 20;
 
 Config build_config(const TrainArgs& args) {
   Config config = preset_for(args.algo);
-  apply_task_defaults(config, args.env);
+  apply_task_defaults(config, args.env, args.algo);
   if (!args.config_file.empty()) apply_toml_file(config, args.config_file);
   for (const auto& assignment : args.sets) apply_assignment(config, assignment);
   validate(config);

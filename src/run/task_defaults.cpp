@@ -1,5 +1,6 @@
 #include "hdrl/run/task_defaults.hpp"
 
+#include <algorithm>
 #include <map>
 
 namespace hdrl {
@@ -10,14 +11,20 @@ namespace {
 const TaskDefault kCartPoleScale{
     "obs_scale=2,2,20,3",
     "spec section 8: moved BQHD from 267 to the 2000-step cap (pole angle ends at +-0.21 rad)"};
+// With Eq. 5's 1/D a prior N(0, sigma^2) spreads each Q-value by sigma / sqrt(2D): 0.08 for the
+// paper's sigma = 5 at D = 2000, too little to keep the sub-models apart on CartPole.
+const TaskDefault kCartPolePrior{
+    "prior_scale=63",
+    "prior spread ~1 in Q units: no seed stuck on one action (docs/REPRODUCTION.md, tuning log)",
+    {"tqhd", "bqhd"}};
 const TaskDefault kAcrobotScale{
     "obs_scale=1,1,1,1,0.3,0.15",
     "spec section 8: BQHD reaches Acrobot-sparse's goal in 83-98% of late episodes, never raw"};
 
 const std::map<std::string_view, std::vector<TaskDefault>>& table() {
   static const std::map<std::string_view, std::vector<TaskDefault>> defaults{
-      {"CartPole-v1", {kCartPoleScale}},
-      {"CartPole-long", {kCartPoleScale}},
+      {"CartPole-v1", {kCartPoleScale, kCartPolePrior}},
+      {"CartPole-long", {kCartPoleScale, kCartPolePrior}},
       {"Acrobot-v1", {kAcrobotScale}},
       {"Acrobot-sparse", {kAcrobotScale}},
   };
@@ -32,8 +39,13 @@ const std::vector<TaskDefault>& task_defaults(std::string_view env_name) {
   return found == table().end() ? none : found->second;
 }
 
-void apply_task_defaults(Config& config, std::string_view env_name) {
-  for (const auto& entry : task_defaults(env_name)) apply_assignment(config, entry.assignment);
+void apply_task_defaults(Config& config, std::string_view env_name, std::string_view algorithm) {
+  for (const auto& entry : task_defaults(env_name)) {
+    const bool applies = entry.algorithms.empty() ||
+                         std::find(entry.algorithms.begin(), entry.algorithms.end(), algorithm) !=
+                             entry.algorithms.end();
+    if (applies) apply_assignment(config, entry.assignment);
+  }
 }
 
 }  // namespace hdrl

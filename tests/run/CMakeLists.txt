@@ -1,3 +1,4 @@
 hdrl_test(train_loop_test train_loop_test.cpp)
 hdrl_test(determinism_test determinism_test.cpp)
 hdrl_test(learning_smoke_test learning_smoke_test.cpp)
+hdrl_test(task_defaults_test task_defaults_test.cpp)

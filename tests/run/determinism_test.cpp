@@ -16,7 +16,7 @@ namespace {
 std::vector<EpisodeRecord> train(const std::string& algorithm, std::uint64_t seed) {
   auto env = make_env("CartPole-v1");
   Config config = preset_for(algorithm);
-  apply_task_defaults(config, "CartPole-v1");
+  apply_task_defaults(config, "CartPole-v1", algorithm);
   config.dim = 512;
   auto agent = make_agent(algorithm, config, 4, 2, seed);
   std::vector<EpisodeRecord> episodes;

@@ -16,7 +16,7 @@ TEST(LearningSmoke, BqhdReachesAMovingAverageOf195OnCartPole) {
   constexpr std::uint64_t kSeed = 0;
   auto env = make_env("CartPole-v1");
   Config config = preset_for("bqhd");
-  apply_task_defaults(config, "CartPole-v1");
+  apply_task_defaults(config, "CartPole-v1", "bqhd");
   auto agent = make_agent("bqhd", config, 4, 2, kSeed);
   MovingAverage average(20);
   double best_average = 0.0;

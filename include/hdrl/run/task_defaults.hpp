@@ -14,10 +14,11 @@ namespace hdrl {
 struct TaskDefault {
   std::string_view assignment;  // "key=value"
   std::string_view why;
+  std::vector<std::string_view> algorithms{};  // the algorithms it is for; empty = all
 };
 
 // The defaults of the task registered as env_name (exact name, or "Chain-N" for every chain).
 const std::vector<TaskDefault>& task_defaults(std::string_view env_name);
-void apply_task_defaults(Config& config, std::string_view env_name);
+void apply_task_defaults(Config& config, std::string_view env_name, std::string_view algorithm);
 
 }  // namespace hdrl
