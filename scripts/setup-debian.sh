@@ -12,6 +12,7 @@ packages=(
   libfmt-dev                     # formatting (g++ 12 has no std::format)
   libgtest-dev libgmock-dev      # the test suite
   libbenchmark-dev               # micro-benchmarks
+  libbox2d-dev                   # LunarLander's physics (Box2D 2.4)
   python3 python3-matplotlib     # learning-curve plots
 )
 

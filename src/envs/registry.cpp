@@ -43,6 +43,17 @@ const std::vector<Registration>& registrations() {
        }},
       {"MountainCar-v0", 200, "Gymnasium's MountainCar-v0; option goal_velocity",
        envs_detail::make_mountain_car},
+      {"LunarLander-v3", 1000,
+       "Gymnasium's LunarLander-v3 on Box2D 2.4; options gravity, enable_wind, wind_power, "
+       "turbulence_power",
+       [](const std::string& name, const EnvOptions& options) {
+         return envs_detail::make_lunar_lander(name, options, LunarLanderConfig::Reward::shaped);
+       }},
+      {"LunarLander-sparse", 500,
+       "LunarLander-v3 paying +100 on coming to rest and 0 otherwise; LunarLander-v3's options",
+       [](const std::string& name, const EnvOptions& options) {
+         return envs_detail::make_lunar_lander(name, options, LunarLanderConfig::Reward::sparse);
+       }},
   };
   return table;
 }
