@@ -1,2 +1,3 @@
-add_library(hdrl_agents STATIC hdc_agent.cpp make_agent.cpp)
+add_library(hdrl_agents STATIC hdc_agent.cpp make_agent.cpp
+  lunar_lander_heuristic.cpp random_policy.cpp make_policy.cpp)
 target_link_libraries(hdrl_agents PUBLIC hdrl_hdc hdrl_replay PRIVATE fmt::fmt hdrl_warnings hdrl_arch)

@@ -4,3 +4,4 @@ foreach(unit acrobot cartpole chain golden_replay mountain_car registry reset_dr
   hdrl_test(${unit}_test ${unit}_test.cpp)
   target_link_libraries(${unit}_test PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 endforeach()
+hdrl_test(lunar_lander_test lunar_lander_test.cpp)
