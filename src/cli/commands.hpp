@@ -9,5 +9,6 @@ namespace hdrl::cli {
 void add_train_command(CLI::App& app);
 void add_rollout_command(CLI::App& app);
 void add_envs_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 
 }  // namespace hdrl::cli

@@ -1,0 +1,180 @@
+// hdrl eval: runs a fixed policy for N episodes, recorded as `hdrl train` records a run
+// (DIR/episodes.csv and DIR/summary.json), and prints the spread of the returns.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "env_options.hpp"
+#include "hdrl/agents/make_policy.hpp"
+#include "hdrl/envs/lunar_lander.hpp"
+#include "hdrl/envs/registry.hpp"
+#include "hdrl/error.hpp"
+#include "hdrl/run/moving_average.hpp"
+#include "hdrl/run/run_recorder.hpp"
+#include "hdrl/run/train_loop.hpp"
+#include "progress_line.hpp"
+
+namespace hdrl::cli {
+namespace {
+
+struct EvalArgs {
+  std::string policy;
+  std::string env;
+  long long episodes = 0;
+  std::uint64_t seed = 0;
+  std::string out;
+  std::vector<std::string> env_opts;
+  std::string checkpoint;
+  bool overwrite = false;
+};
+
+constexpr std::size_t kAverageWindow = 20;
+
+// How the episodes ended, which the run's EpisodeRecords do not say: it watches the policy's
+// transitions and passes everything through.
+class EndingTally final : public Agent {
+ public:
+  explicit EndingTally(Agent& policy) : policy_(policy) {}
+
+  void on_episode_start() override { policy_.on_episode_start(); }
+  int act(std::span<const float> observation) override { return policy_.act(observation); }
+  void observe(const Transition& transition) override {
+    policy_.observe(transition);
+    last_ = transition;
+  }
+  void on_episode_end() override {
+    policy_.on_episode_end();
+    terminated += last_.terminated ? 1 : 0;
+    truncated += last_.truncated ? 1 : 0;
+    at_rest += last_.terminated && last_.reward == kLunarLanderAtRestReward ? 1 : 0;
+  }
+
+  long long terminated = 0;
+  long long truncated = 0;  // an episode can be both, if it ends on its last allowed step
+  // Episodes whose last step paid LunarLander's at-rest reward: the landings.
+  long long at_rest = 0;
+
+ private:
+  Agent& policy_;
+  Transition last_;
+};
+
+struct Spread {
+  double mean = 0.0, std = 0.0, min = 0.0, max = 0.0;
+};
+
+// The standard deviation is the population one (numpy's default), over every episode.
+Spread spread_of(const std::vector<double>& values) {
+  Spread spread;
+  const auto n = static_cast<double>(values.size());
+  spread.mean = std::accumulate(values.begin(), values.end(), 0.0) / n;
+  double squares = 0.0;
+  for (const double value : values) squares += (value - spread.mean) * (value - spread.mean);
+  spread.std = std::sqrt(squares / n);
+  spread.min = *std::min_element(values.begin(), values.end());
+  spread.max = *std::max_element(values.begin(), values.end());
+  return spread;
+}
+
+void run(const EvalArgs& args) {
+  if (args.episodes <= 0) {
+    throw Error(fmt::format("--episodes must be positive, got {}", args.episodes));
+  }
+  const EnvOptions env_options = parse_env_options(args.env_opts);
+  std::unique_ptr<Env> env = make_env(args.env, env_options);
+  std::unique_ptr<Agent> policy =
+      make_policy(args.policy, args.env, env->action_space().n, args.seed);
+  EndingTally tally(*policy);
+
+  RunRecorder recorder(args.out, args.overwrite);
+  MovingAverage average(kAverageWindow);
+  std::vector<double> returns;
+  ProgressLine progress;
+  const RunTotals totals = run_training(
+      *env, tally, {.episodes = args.episodes}, args.seed, [&](const EpisodeRecord& episode) {
+        recorder.record(episode);
+        average.add(episode.episode_return);
+        returns.push_back(episode.episode_return);
+        progress.show(fmt::format("{} {} | episode {} | return {:g} | avg{} {:.1f}", args.policy,
+                                  args.env, episode.episode, episode.episode_return, kAverageWindow,
+                                  average.mean()));
+      });
+  progress.finish();
+
+  const Spread spread = spread_of(returns);
+  const double steps_per_second =
+      static_cast<double>(totals.total_steps) / std::max(totals.wall_seconds, 1e-9);
+  const bool counts_landings = is_lunar_lander(args.env);
+  nlohmann::json summary{
+      {"policy", args.policy},
+      {"env", args.env},
+      {"env_options", env_options},
+      {"seed", args.seed},
+      {"episodes", totals.episodes},
+      {"total_steps", totals.total_steps},
+      {"wall_seconds", totals.wall_seconds},
+      {"steps_per_second", steps_per_second},
+      {"mean_return", spread.mean},
+      {"std_return", spread.std},
+      {"min_return", spread.min},
+      {"max_return", spread.max},
+      {"mean_return_last20", average.mean()},
+      {"terminated", tally.terminated},
+      {"truncated", tally.truncated},
+  };
+  if (counts_landings) summary["landed"] = tally.at_rest;
+  recorder.write_summary(summary);
+
+  std::cout << fmt::format(
+      "{} on {} (seed {}): {} episodes, {} steps in {:.1f} s\n"
+      "return: mean {:.2f}, std {:.2f}, min {:.2f}, max {:.2f}\n",
+      args.policy, args.env, args.seed, totals.episodes, totals.total_steps, totals.wall_seconds,
+      spread.mean, spread.std, spread.min, spread.max);
+  std::cout << fmt::format("ended: {} terminated, {} truncated", tally.terminated, tally.truncated);
+  if (counts_landings) {
+    std::cout << fmt::format(
+        "; landed (came to rest) in {} of {} ({:.0f}%)", tally.at_rest, totals.episodes,
+        100.0 * static_cast<double>(tally.at_rest) / static_cast<double>(totals.episodes));
+  }
+  std::cout << fmt::format("\nwrote {}/episodes.csv and {}/summary.json\n", args.out, args.out);
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  auto args = std::make_shared<EvalArgs>();
+  auto* cmd = app.add_subcommand(
+      "eval", "Run a fixed policy on an environment and record the episodes as `train` does");
+  // Not required() in CLI11: a --checkpoint must get its own message even without a --policy.
+  cmd->add_option("--policy", args->policy,
+                  "Policy: heuristic (LunarLander only) or random (any environment)");
+  cmd->add_option("--env", args->env, "Environment name (see `hdrl envs`)")->required();
+  cmd->add_option("--episodes", args->episodes, "Number of episodes")->required();
+  cmd->add_option("--seed", args->seed, "Seed of the environment and the random policy")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Output directory for episodes.csv and summary.json")
+      ->required();
+  cmd->add_option("--env-opt", args->env_opts, "Environment option: key=value (repeatable)");
+  cmd->add_option("--checkpoint", args->checkpoint, "A trained agent (not implemented yet)");
+  cmd->add_flag("--overwrite", args->overwrite, "Replace a run already in --out");
+  cmd->callback([args] {
+    if (!args->checkpoint.empty()) {
+      throw Error(
+          "--checkpoint: evaluating a trained agent needs checkpoints, which are not implemented "
+          "yet; use --policy heuristic or --policy random");
+    }
+    if (args->policy.empty()) throw Error("eval needs --policy heuristic or --policy random");
+    run(*args);
+  });
+}
+
+}  // namespace hdrl::cli
