@@ -62,19 +62,19 @@ double gust(std::int64_t index, double power) {
 
 }  // namespace
 
-// What one episode's world carries beyond the bodies.
+// The world and what Gymnasium keeps beside it for one episode. It is allocated once per
+// environment and refilled on every reset: a b2World holds its 100 KB stack allocator inline,
+// and a fresh allocation per episode made the heap shrink and regrow on every reset, which cost
+// ten times as much as building the world.
 struct LunarLander::Episode {
-  Episode(double gravity, const std::array<double, kChunks>& terrain_y)
-      : world(gravity, terrain_y) {}
-
-  World world;
+  std::optional<World> world;              // none before the first reset
   std::optional<double> previous_shaping;  // none before the hidden step
   std::int64_t wind_index = 0, torque_index = 0;
   Observation observation;
 };
 
 LunarLander::LunarLander(LunarLanderConfig config, std::string name)
-    : config_(config), name_(std::move(name)) {
+    : config_(config), name_(std::move(name)), episode_(std::make_unique<Episode>()) {
   constexpr auto kTwoPi = static_cast<float>(2 * std::numbers::pi);
   observation_space_.low = {-2.5F, -2.5F, -10.0F, -10.0F, -kTwoPi, -10.0F, -0.0F, -0.0F};
   observation_space_.high = {2.5F, 2.5F, 10.0F, 10.0F, kTwoPi, 10.0F, 1.0F, 1.0F};
@@ -96,11 +96,13 @@ Observation LunarLander::reset(std::optional<std::uint64_t> seed) {
   }
 
   // A fresh world every episode, as Gymnasium v3 builds one, so that no state leaks across.
-  episode_ = std::make_unique<Episode>(config_.gravity, draws_.terrain_y);
-  episode_->wind_index = draws_.wind_index;
-  episode_->torque_index = draws_.torque_index;
+  Episode& episode = *episode_;
+  episode.world.emplace(config_.gravity, draws_.terrain_y);
+  episode.previous_shaping.reset();
+  episode.wind_index = draws_.wind_index;
+  episode.torque_index = draws_.torque_index;
   // A force, not an impulse: it acts during the hidden step's world step only.
-  episode_->world.apply_force_to_lander(draws_.force_x, draws_.force_y);
+  episode.world->apply_force_to_lander(draws_.force_x, draws_.force_y);
   return advance(kNoop).observation;
 }
 
@@ -112,7 +114,7 @@ StepResult LunarLander::step(int action) {
 
 StepResult LunarLander::advance(int action) {
   Episode& episode = *episode_;
-  World& world = episode.world;
+  World& world = *episode.world;
   Pcg64& rng = *rng_;
 
   if (config_.enable_wind && !world.leg_contact(0) && !world.leg_contact(1)) {
@@ -195,7 +197,7 @@ StepResult LunarLander::advance(int action) {
 
 std::vector<double> LunarLander::state() const {
   require_episode("state");
-  const World& world = episode_->world;
+  const World& world = *episode_->world;
   const BodyState body = world.lander();
   return {body.x,
           body.y,
@@ -220,7 +222,7 @@ Observation LunarLander::observe() const {
 }
 
 void LunarLander::require_episode(const char* operation) const {
-  if (!episode_) throw Error(fmt::format("{}: {} before the first reset", name_, operation));
+  if (!episode_->world) throw Error(fmt::format("{}: {} before the first reset", name_, operation));
 }
 
 std::unique_ptr<Env> envs_detail::make_lunar_lander(const std::string& name,

@@ -80,7 +80,7 @@ class LunarLander final : public Env {
   const LunarLanderResetDraws& reset_draws() const { return draws_; }
 
  private:
-  struct Episode;  // the Box2D world and the episode's flags
+  struct Episode;  // the Box2D world and the flags Gymnasium keeps beside it
 
   // One Gymnasium step; reset's hidden step is one too.
   StepResult advance(int action);
