@@ -4,3 +4,7 @@ find_package(benchmark REQUIRED)
 # beside the machine's single-core matrix-product throughput for the same shapes.
 add_executable(hdc_bench hdc_bench.cpp)
 target_link_libraries(hdc_bench PRIVATE hdrl::hdrl benchmark::benchmark_main hdrl_warnings hdrl_arch)
+
+# env_bench: environment steps per second (LunarLander-v3 beside CartPole-v1 and Acrobot-v1).
+add_executable(env_bench env_bench.cpp)
+target_link_libraries(env_bench PRIVATE hdrl::hdrl benchmark::benchmark_main hdrl_warnings hdrl_arch)
