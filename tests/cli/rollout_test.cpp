@@ -127,11 +127,12 @@ TEST(EnvsCommand, ListsEveryEnvironmentWithItsSizesAndTimeLimit) {
   const CommandResult run = run_hdrl("envs", write_input(""));
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("time limit"));
+  // The name column is as wide as the longest name, so the rows are matched up to the spacing.
   for (const char* row :
-       {"CartPole-v1       4        2         500", "CartPole-long     4        2        2000",
-        "Acrobot-sparse    6        3         250", "MountainCar-v0    2        3         200",
-        "Chain-N           N        2           -"}) {
-    EXPECT_THAT(run.out, HasSubstr(row));
+       {"CartPole-v1 +4 +2 +500", "CartPole-long +4 +2 +2000", "Acrobot-sparse +6 +3 +250",
+        "MountainCar-v0 +2 +3 +200", "LunarLander-v3 +8 +4 +1000", "LunarLander-sparse +8 +4 +500",
+        "Chain-N +N +2 +-"}) {
+    EXPECT_THAT(run.out, ::testing::ContainsRegex(row));
   }
 }
 
