@@ -1,0 +1,38 @@
+// The README's tables must keep up with the code they describe.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "hdrl/config.hpp"
+#include "hdrl/envs/registry.hpp"
+
+namespace hdrl {
+namespace {
+
+std::string readme() {
+  std::ifstream in(std::string(HDRL_SOURCE_DIR) + "/README.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(Readme, DocumentsEveryConfigKey) {
+  const std::string text = readme();
+  ASSERT_FALSE(text.empty());
+  for (const auto& key : config_keys()) {
+    EXPECT_NE(text.find("`" + std::string(key.name) + "`"), std::string::npos) << key.name;
+  }
+}
+
+TEST(Readme, ListsEveryRegisteredEnvironment) {
+  const std::string text = readme();
+  for (const auto& env : registered_envs()) {
+    EXPECT_NE(text.find("`" + env.name + "`"), std::string::npos) << env.name;
+  }
+}
+
+}  // namespace
+}  // namespace hdrl
