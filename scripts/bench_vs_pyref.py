@@ -7,6 +7,10 @@ environment step, one thread, the anchor's settings (raw observations, prior_sca
 drifts of a shared machine fall on all of them alike; medians and their ratios are printed as
 a markdown table.
 
+Some machines set OPENBLAS_CORETYPE (and OPENBLAS_L2_SIZE) to pin OpenBLAS to an older kernel
+for safety; the anchor runs without both, so that it gets the machine's best kernel (printed),
+unless --keep-openblas-env is given.
+
 Usage: python3 scripts/bench_vs_pyref.py --pyref PATH/TO/pyref.py [--hdrl build/native/bin/hdrl]...
            [--algos bqhd,qhd] [--steps 5000] [--reps 5] [--python /usr/bin/python3]
 """
@@ -23,9 +27,24 @@ import tempfile
 ANCHOR_SETTINGS = ["--set", "obs_scale=", "--set", "prior_scale=5"]
 
 
-def run_pyref(python, pyref, algo, steps, seed):
+OPENBLAS_PINS = ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
+CORENAME = ("import ctypes, glob; lib = ctypes.CDLL(sorted(glob.glob("
+            "'/usr/lib/*/openblas*/libopenblas*.so*'))[0]); "
+            "lib.openblas_get_corename.restype = ctypes.c_char_p; "
+            "print(lib.openblas_get_corename().decode())")
+
+
+def pyref_env(keep_openblas_env):
+    env = dict(os.environ)
+    if not keep_openblas_env:
+        for name in OPENBLAS_PINS:
+            env.pop(name, None)
+    return env
+
+
+def run_pyref(python, pyref, algo, steps, seed, env):
     cmd = [python, pyref, "--algo", algo, "--steps", str(steps), "--seed", str(seed), "--threads", "1"]
-    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True, env=env).stdout
     return json.loads(out.strip().splitlines()[-1])["steps_per_second"]
 
 
@@ -45,7 +64,12 @@ def main():
     p.add_argument("--algos", default="bqhd,qhd")
     p.add_argument("--steps", type=int, default=5000)
     p.add_argument("--reps", type=int, default=5)
+    p.add_argument("--keep-openblas-env", action="store_true",
+                   help="run the anchor with the machine's OPENBLAS_* pins as they are")
     a = p.parse_args()
+    env = pyref_env(a.keep_openblas_env)
+    kernel = subprocess.run([a.python, "-c", CORENAME], capture_output=True, text=True,
+                            env=env).stdout.strip() or "unknown"
     binaries = a.hdrl or ["build/native/bin/hdrl"]
     for b in binaries:
         if not os.path.isfile(b):
@@ -57,12 +81,13 @@ def main():
             for algo in a.algos.split(","):
                 order = programs[rep % len(programs):] + programs[:rep % len(programs)]
                 for name, binary in order:
-                    sps = (run_pyref(a.python, a.pyref, algo, a.steps, rep) if binary is None
+                    sps = (run_pyref(a.python, a.pyref, algo, a.steps, rep, env) if binary is None
                            else run_hdrl(binary, algo, a.steps, rep, scratch))
                     results[(name, algo)].append(sps)
                     print(f"rep {rep} {algo} {name}: {sps:.0f} steps/s", file=sys.stderr, flush=True)
     print(f"\nTraining steps/s, CartPole-v1, {a.steps} steps, {a.reps} interleaved repetitions "
-          f"(seeds 0-{a.reps - 1}), one thread, {datetime.date.today().isoformat()}.\n")
+          f"(seeds 0-{a.reps - 1}), one thread, {datetime.date.today().isoformat()}; the anchor's "
+          f"OpenBLAS kernel: {kernel}.\n")
     print("| algo | program | median steps/s | min | max | median / pyref median |")
     print("| --- | --- | --- | --- | --- | --- |")
     for algo in a.algos.split(","):

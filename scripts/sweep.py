@@ -4,7 +4,8 @@
 Every (variant, algorithm, seed) that has no summary.json yet is trained, JOBS at a time; a
 rerun skips finished runs, so an interrupted sweep resumes where it stopped. Then OUT/table.md
 gets the 20-episode moving average at the last episode (mean, standard deviation and each
-seed's value), the median wall time and steps/s, and, with --plot, OUT/curves.png the learning
+seed's value), the median wall time and steps/s, with --reach R the first episode at which
+each seed's moving average reached R, and, with --plot, OUT/curves.png the learning
 curves (mean and min-max over seeds).
 
 A variant is NAME[@ALGO,ALGO...]:KEY=VALUE,KEY=VALUE...: config overrides (hdrl train --set)
@@ -12,7 +13,8 @@ for the named algorithms only (all when no @ is given). NAME: alone means the de
 
 Example (docs/REPRODUCTION.md):
   python3 scripts/sweep.py --env CartPole-long --episodes 400 --seeds 5 --algos qhd,tqhd,bqhd \\
-      --variant hdrl: --variant paper@tqhd,bqhd:prior_scale=5 --out results/cartpole-long --plot
+      --variant hdrl: --variant paper@tqhd,bqhd:prior_scale=5 --out results/cartpole-long --plot \\
+      --reach 1000
 """
 import argparse
 import csv
@@ -69,7 +71,9 @@ def summarize(a, variant, algo):
         rates.append(summary["steps_per_second"])
         with (d / "episodes.csv").open() as f:
             curves.append(moving_average([float(r["return"]) for r in csv.DictReader(f)]))
-    return {"variant": variant["name"], "algo": algo, "finals": finals,
+    reached = [next((i + 1 for i, v in enumerate(c) if v >= a.reach), None) if a.reach else None
+               for c in curves]
+    return {"variant": variant["name"], "algo": algo, "finals": finals, "reached": reached,
             "mean": statistics.fmean(finals),
             "std": statistics.stdev(finals) if len(finals) > 1 else 0.0,
             "wall": statistics.median(walls), "rate": statistics.median(rates), "curves": curves}
@@ -91,13 +95,16 @@ def write_table(a, rows):
         f"{a.env}, {a.episodes} episodes, seeds {seeds}: 20-episode moving average at the last "
         f"episode (mean and standard deviation over seeds, then each seed's value).",
         "",
-        "| variant | algo | mean | std | per seed | median wall s | median steps/s |",
-        "| --- | --- | --- | --- | --- | --- | --- |",
+        "| variant | algo | mean | std | per seed | median wall s | median steps/s |"
+        + (f" first episode at >= {a.reach:g}, per seed |" if a.reach else ""),
+        "| --- | --- | --- | --- | --- | --- | --- |" + (" --- |" if a.reach else ""),
     ]
     for r in rows:
         per_seed = ", ".join(f"{v:.0f}" for v in r["finals"])
         lines.append(f"| {r['variant']} | {r['algo']} | {r['mean']:.0f} | {r['std']:.0f} | "
-                     f"{per_seed} | {r['wall']:.0f} | {r['rate']:.0f} |")
+                     f"{per_seed} | {r['wall']:.0f} | {r['rate']:.0f} |"
+                     + (" " + ", ".join("never" if e is None else str(e) for e in r["reached"]) + " |"
+                        if a.reach else ""))
     lines += ["", f"{datetime.date.today().isoformat()}, {platform.machine()} {cpu_model()}, "
               f"`python3 {' '.join(sys.argv)}`"]
     text = "\n".join(lines) + "\n"
@@ -142,6 +149,8 @@ def main():
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--plot", action="store_true")
+    p.add_argument("--reach", type=float, default=None,
+                   help="also tabulate the first episode whose moving average reaches this value")
     a = p.parse_args()
     if not Path(a.hdrl).is_file():
         sys.exit(f"{a.hdrl} does not exist: build it first (cmake --preset native && "

@@ -7,6 +7,7 @@ function(hdrl_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hdrl::hdrl GTest::gtest_main GTest::gmock hdrl_warnings hdrl_arch)
   target_compile_definitions(${name} PRIVATE
+    HDRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HDRL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     HDRL_COMMAND="$<TARGET_FILE:hdrl>")
   add_dependencies(${name} hdrl)

@@ -1,2 +1,3 @@
 hdrl_test(config_test config_test.cpp)
 hdrl_test(rng_test rng_test.cpp)
+hdrl_test(readme_test readme_test.cpp)
