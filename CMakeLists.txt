@@ -12,12 +12,20 @@ endif()
 option(HDRL_NATIVE "Compile for the host's best instruction set (-march=native); the default build runs on any x86-64 or aarch64 CPU" OFF)
 option(HDRL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HDRL_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(HDRL_WITH_TORCH "Build the DQN baselines (ddqn, tdqn, bdqn) on LibTorch" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+if(HDRL_WITH_TORCH)
+  find_package(Torch QUIET)
+  if(NOT Torch_FOUND)
+    message(FATAL_ERROR "LibTorch was not found: install Debian's libtorch-dev (scripts/setup-debian.sh "
+      "does), or configure with -DHDRL_WITH_TORCH=OFF to build hdrl without the DQN baselines.")
+  endif()
+endif()
 
 # Warnings for our own code only: the dependencies come in as SYSTEM includes.
 add_library(hdrl_warnings INTERFACE)

@@ -13,6 +13,9 @@ packages=(
   libgtest-dev libgmock-dev      # the test suite
   libbenchmark-dev               # micro-benchmarks
   libbox2d-dev                   # LunarLander's physics (Box2D 2.4)
+  libtorch-dev                   # the DQN baselines (LibTorch 1.13; -DHDRL_WITH_TORCH=OFF skips)
+  libopenblas0-openmp            # LibTorch's BLAS: without it libblas.so.3 is the reference one,
+                                 # several times slower (and its threads follow OpenMP's)
   python3 python3-matplotlib     # learning-curve plots
 )
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// Every hyperparameter of the HDC agents in one place. A run's config is built in layers:
+// Every hyperparameter of the HDC and DQN agents in one place. A run's config is built in layers:
 // the defaults below, then the algorithm's preset, then the task's own defaults (as rl-zoo keeps
 // a hyperparameter file per environment), then a TOML file (--config), then --set key=value.
 // summary.json records the result. The key table (config_keys()) is the single source of the
@@ -35,6 +35,8 @@ struct Config {
   int epsilon_decay = 10000;
   double epsilon_min = 0.0;
   std::vector<double> obs_scale;  // empty: observations are encoded as they are
+  std::vector<int> hidden_sizes{128, 256};  // the DQNs' hidden layers (spec section 5)
+  int threads = 1;                          // the DQNs' LibTorch threads
 
   bool operator==(const Config&) const = default;
 };
@@ -47,8 +49,9 @@ struct Range {
   bool high_open = false;
 };
 
-using ConfigField = std::variant<int Config::*, double Config::*, bool Config::*,
-                                 std::string Config::*, std::vector<double> Config::*>;
+using ConfigField =
+    std::variant<int Config::*, double Config::*, bool Config::*, std::string Config::*,
+                 std::vector<double> Config::*, std::vector<int> Config::*>;
 
 struct ConfigKey {
   std::string_view name;
@@ -61,10 +64,15 @@ const std::vector<ConfigKey>& config_keys();
 
 // The HDC algorithms and their presets over the defaults (spec sections 2, 3 and 8).
 const std::vector<std::string_view>& hdc_algorithms();
+// The DQN baselines (spec section 5); only a build with LibTorch can run them.
+const std::vector<std::string_view>& dqn_algorithms();
+// Every name --algo accepts, HDC first, for help texts and errors.
+const std::vector<std::string_view>& all_algorithms();
 Config preset_for(std::string_view algorithm);  // throws hdrl::Error for an unknown name
 
 // Overrides one key from its text form, as --set writes it ("0.5", "true", "normal",
-// "2,2,20,3"). Throws hdrl::Error naming the key for an unknown key or an unparsable value.
+// "2,2,20,3", "128,256"). Throws hdrl::Error naming the key for an unknown key or an unparsable
+// value.
 void set_key(Config& config, std::string_view key, std::string_view value);
 // "key=value", as given to --set.
 void apply_assignment(Config& config, std::string_view assignment);

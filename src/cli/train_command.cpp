@@ -1,6 +1,7 @@
 // hdrl train: one training run, recorded as DIR/episodes.csv and DIR/summary.json.
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <iostream>
 #include <memory>
@@ -108,7 +109,9 @@ void run(const TrainArgs& args) {
 void add_train_command(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   auto* cmd = app.add_subcommand("train", "Train an agent on an environment and record the run");
-  cmd->add_option("--algo", args->algo, "Algorithm: qhd, tqhd or bqhd")->required();
+  cmd->add_option("--algo", args->algo,
+                  fmt::format("Algorithm: {}", fmt::join(all_algorithms(), ", ")))
+      ->required();
   cmd->add_option("--env", args->env, "Environment name (see `hdrl envs`)")->required();
   auto* episodes = cmd->add_option("--episodes", args->episodes, "Stop after N finished episodes");
   auto* steps = cmd->add_option("--steps", args->steps, "Stop after N environment steps");

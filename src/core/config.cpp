@@ -25,21 +25,27 @@ struct Overloaded : Ts... {
 std::vector<ConfigKey> make_keys() {
   using Choices = std::vector<std::string_view>;
   return {
-      {"dim", &Config::dim, "hypervector dimensionality D", Range{1, 1 << 20}},
-      {"ensemble_size", &Config::ensemble_size, "number of sub-models k (1 for QHD)",
+      {"dim", &Config::dim, "HDC: hypervector dimensionality D", Range{1, 1 << 20}},
+      {"ensemble_size", &Config::ensemble_size,
+       "number of sub-models k (1 for QHD and DDQN; TDQN/BDQN: k separate networks)",
        Range{1, 1024}},
       {"prior_scale", &Config::prior_scale,
-       "sigma, standard deviation of the fixed prior hypervectors (0 = no prior)", Range{0, kInf}},
+       "sigma, standard deviation of the fixed prior hypervectors; TDQN/BDQN: beta, the weight "
+       "of a fixed random prior network added to each Q (0 = no prior)", Range{0, kInf}},
       {"mask_prob", &Config::mask_prob, "p, Bernoulli probability of the bootstrap mask",
        Range{0, 1, true, false}},
-      {"model_init", &Config::model_init, "initial model hypervectors: N(0,1) entries or zeros",
+      {"model_init", &Config::model_init,
+       "HDC: initial model hypervectors, N(0,1) entries or zeros",
        Choices{"normal", "zero"}},
-      {"bias_phase", &Config::bias_phase, "the encoder's fixed random phase offset b ~ U[0, 2pi)",
+      {"bias_phase", &Config::bias_phase,
+       "HDC: the encoder's fixed random phase offset b ~ U[0, 2pi)",
        std::monostate{}},
       {"resample", &Config::resample,
-       "when the acting sub-model is re-drawn: every step (TQHD) or every episode (BQHD)",
+       "when the acting sub-model is re-drawn: every step (TQHD, TDQN) or every episode (BQHD, "
+       "BDQN)",
        Choices{"step", "episode"}},
-      {"learning_rate", &Config::learning_rate, "eta, step size of the TD update (Eq. 4)",
+      {"learning_rate", &Config::learning_rate,
+       "eta, step size of the TD update (Eq. 4); the DQNs: Adam's learning rate",
        Range{0, kInf, true, false}},
       {"gamma", &Config::gamma, "discount", Range{0, 1}},
       {"batch_size", &Config::batch_size, "transitions per training update", Range{1, 1 << 16}},
@@ -58,9 +64,14 @@ std::vector<ConfigKey> make_keys() {
        Range{0, 1 << 30}},
       {"epsilon_min", &Config::epsilon_min, "epsilon-greedy: final exploration rate", Range{0, 1}},
       {"obs_scale", &Config::obs_scale,
-       "per-dimension scale of the observation before encoding (the encoder's bandwidth); "
-       "empty = none",
+       "HDC: per-dimension scale of the observation before encoding (the encoder's bandwidth); "
+       "empty = none; the DQNs ignore it",
        std::monostate{}},
+      {"hidden_sizes", &Config::hidden_sizes,
+       "DQNs: widths of the hidden ReLU layers of each network, input to output", std::monostate{}},
+      {"threads", &Config::threads,
+       "DQNs: LibTorch's threads (1 measures every algorithm per core; HDC is single-threaded)",
+       Range{1, 256}},
   };
 }
 
@@ -108,16 +119,19 @@ bool parse_bool(std::string_view key, std::string_view text) {
   throw Error(fmt::format("config key '{}': '{}' is not true or false", key, text));
 }
 
-std::vector<double> parse_list(std::string_view key, std::string_view text) {
+// "a,b,c" or "[a,b,c]", each item read by parse_item (parse_double or parse_int).
+template <class T>
+std::vector<T> parse_list(std::string_view key, std::string_view text,
+                          T (*parse_item)(std::string_view, std::string_view)) {
   text = trim(text);
   if (text.starts_with('[') && text.ends_with(']')) text = text.substr(1, text.size() - 2);
-  std::vector<double> values;
+  std::vector<T> values;
   if (trim(text).empty()) return values;
   std::size_t start = 0;
   while (start <= text.size()) {
     const auto comma = text.find(',', start);
     const auto item = text.substr(start, comma == std::string_view::npos ? text.npos : comma - start);
-    values.push_back(parse_double(key, item));
+    values.push_back(parse_item(key, item));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -168,6 +182,20 @@ void set_from_toml(Config& config, const ConfigKey& key, const toml::node& node)
             }
             config.*field = std::move(values);
           },
+          [&](std::vector<int> Config::*field) {
+            const auto* array = node.as_array();
+            if (array == nullptr ||
+                (!array->empty() && !array->is_homogeneous(toml::node_type::integer)))
+              throw Error(toml_type_error(key.name, "an array of integers", where));
+            std::vector<int> values;
+            for (const auto& element : *array) {
+              const auto value = *element.value<int64_t>();
+              if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
+                throw Error(toml_type_error(key.name, "integers that fit in 32 bits", where));
+              values.push_back(static_cast<int>(value));
+            }
+            config.*field = std::move(values);
+          },
       },
       key.field);
 }
@@ -179,6 +207,7 @@ std::string type_name(const ConfigField& field) {
                         [](bool Config::*) { return std::string("bool"); },
                         [](std::string Config::*) { return std::string("choice"); },
                         [](std::vector<double> Config::*) { return std::string("list of numbers"); },
+                        [](std::vector<int> Config::*) { return std::string("list of integers"); },
                     },
                     field);
 }
@@ -214,6 +243,20 @@ const std::vector<std::string_view>& hdc_algorithms() {
   return names;
 }
 
+const std::vector<std::string_view>& dqn_algorithms() {
+  static const std::vector<std::string_view> names{"ddqn", "tdqn", "bdqn"};
+  return names;
+}
+
+const std::vector<std::string_view>& all_algorithms() {
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> all = hdc_algorithms();
+    all.insert(all.end(), dqn_algorithms().begin(), dqn_algorithms().end());
+    return all;
+  }();
+  return names;
+}
+
 Config preset_for(std::string_view algorithm) {
   Config config;
   if (algorithm == "qhd") {
@@ -228,9 +271,34 @@ Config preset_for(std::string_view algorithm) {
     config.resample = "step";
   } else if (algorithm == "bqhd") {
     config.resample = "episode";
+  } else if (algorithm == "ddqn" || algorithm == "tdqn" || algorithm == "bdqn") {
+    // Spec sections 5 and 8. DQN lr / batch / buffer 1e-3 / 64 / 1e5: proposed (common DQN
+    // practice); the target copy every 100 steps as for the HDC agents; hidden_sizes 128, 256
+    // from the paper. No prior network, so that the paper's BDQN is what runs.
+    config.learning_rate = 1e-3;
+    config.batch_size = 64;
+    config.replay_capacity = 100000;
+    config.target_sync = 100;
+    config.target_sync_unit = "steps";
+    config.prior_scale = 0.0;
+    if (algorithm == "ddqn") {
+      // One network, epsilon 1 -> 0.05 over the first 10 000 steps as for QHD.
+      config.ensemble_size = 1;
+      config.epsilon_start = 1.0;
+      config.epsilon_decay = 10000;
+      config.epsilon_min = 0.05;
+    } else {
+      // k = 10 networks, every transition kept by every network (p = 1), greedy acting: the
+      // paper's BDQN, and TDQN re-drawing its acting network every step.
+      config.ensemble_size = 10;
+      config.mask_prob = 1.0;
+      config.epsilon_start = 0.0;
+      config.epsilon_min = 0.0;
+      config.resample = algorithm == "tdqn" ? "step" : "episode";
+    }
   } else {
     throw Error(fmt::format("unknown algorithm '{}' (known: {})", algorithm,
-                            fmt::join(hdc_algorithms(), ", ")));
+                            fmt::join(all_algorithms(), ", ")));
   }
   return config;
 }
@@ -243,7 +311,10 @@ void set_key(Config& config, std::string_view key_name, std::string_view value) 
                  [&](bool Config::*field) { config.*field = parse_bool(key.name, value); },
                  [&](std::string Config::*field) { config.*field = std::string(trim(value)); },
                  [&](std::vector<double> Config::*field) {
-                   config.*field = parse_list(key.name, value);
+                   config.*field = parse_list(key.name, value, parse_double);
+                 },
+                 [&](std::vector<int> Config::*field) {
+                   config.*field = parse_list(key.name, value, parse_int);
                  },
              },
              key.field);
@@ -302,6 +373,11 @@ void validate(const Config& config) {
   }
   for (const double scale : config.obs_scale) {
     if (!std::isfinite(scale)) throw Error("config key 'obs_scale' holds a value that is not finite");
+  }
+  for (const int width : config.hidden_sizes) {
+    if (width < 1 || width > (1 << 16)) {
+      throw Error(fmt::format("config key 'hidden_sizes' holds {}, outside [1, 65536]", width));
+    }
   }
   if (config.epsilon_min > config.epsilon_start) {
     throw Error(fmt::format("config key 'epsilon_min' = {} is above epsilon_start = {}",

@@ -6,11 +6,15 @@
 namespace hdrl {
 namespace {
 
+// obs_scale is the phasor encoder's setting: the DQNs see the observations as they are.
+const std::vector<std::string_view> kEncoderAlgorithms{"qhd", "tqhd", "bqhd"};
+
 // The encoder's bandwidth: with Theta ~ N(0, 1) two encodings are about exp(-|s - s'|^2 / 2)
 // alike, so each observation is scaled until its typical range spans a few radians of phase.
 const TaskDefault kCartPoleScale{
     "obs_scale=2,2,20,3",
-    "spec section 8: moved BQHD from 267 to the 2000-step cap (pole angle ends at +-0.21 rad)"};
+    "spec section 8: moved BQHD from 267 to the 2000-step cap (pole angle ends at +-0.21 rad)",
+    kEncoderAlgorithms};
 // With Eq. 5's 1/D a prior N(0, sigma^2) spreads each Q-value by sigma / sqrt(2D): 0.08 for the
 // paper's sigma = 5 at D = 2000, too little to keep the sub-models apart on CartPole.
 const TaskDefault kCartPolePrior{
@@ -19,7 +23,8 @@ const TaskDefault kCartPolePrior{
     {"tqhd", "bqhd"}};
 const TaskDefault kAcrobotScale{
     "obs_scale=1,1,1,1,0.3,0.15",
-    "spec section 8: BQHD reaches Acrobot-sparse's goal in 83-98% of late episodes, never raw"};
+    "spec section 8: BQHD reaches Acrobot-sparse's goal in 83-98% of late episodes, never raw",
+    kEncoderAlgorithms};
 
 const std::map<std::string_view, std::vector<TaskDefault>>& table() {
   static const std::map<std::string_view, std::vector<TaskDefault>> defaults{

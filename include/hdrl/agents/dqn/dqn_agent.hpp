@@ -1,0 +1,72 @@
+#pragma once
+
+// DDQN, TDQN and BDQN (spec section 5) as one agent: k separate MLPs n -> 128 -> 256 -> m of one
+// shape, trained together as stacked weights, and one replay buffer with bootstrap masks.
+// DDQN is k = 1 with epsilon-greedy acting; TDQN re-draws the acting network every step, BDQN
+// every episode, and both act greedily. prior_scale > 0 adds a fixed random prior network to
+// each member (Osband et al. 2018). Every hyperparameter comes from the Config.
+//
+// Per environment step:
+//   act      with probability epsilon a uniformly random action, otherwise the argmax of the
+//            acting network's Q-values;
+//   observe  store (s, a, r, s', terminated) with a Bernoulli(p) mask; every train_every steps,
+//            once the buffer holds a minibatch, one Adam step on the masked Huber loss against
+//            the Double-DQN target for all k networks at once; copy the target networks every
+//            target_sync steps or episodes.
+//
+// LibTorch stays behind the pointer to Networks: only the library's own source file sees it.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "hdrl/agent.hpp"
+#include "hdrl/config.hpp"
+#include "hdrl/replay/replay_buffer.hpp"
+#include "hdrl/rng.hpp"
+
+namespace hdrl {
+
+class DqnAgent final : public Agent {
+ public:
+  // Throws hdrl::Error for an invalid config. Sets LibTorch's thread count to config.threads for
+  // the whole process.
+  DqnAgent(const Config& config, int observation_size, int action_count, std::uint64_t seed);
+  ~DqnAgent() override;
+  DqnAgent(const DqnAgent&) = delete;
+  DqnAgent& operator=(const DqnAgent&) = delete;
+
+  void on_episode_start() override;
+  int act(std::span<const float> observation) override;
+  void observe(const Transition& transition) override;
+  void on_episode_end() override;
+
+  double epsilon() const;
+  int acting_member() const { return acting_member_; }
+  long long steps() const { return steps_; }
+  long long updates() const { return updates_; }
+  const ReplayBuffer& replay() const { return replay_; }
+  // The trainable parameters of network `member` (weights, then bias, layer by layer).
+  std::vector<float> member_parameters(int member) const;
+
+ private:
+  struct Networks;
+
+  void train_once();
+  void draw_acting_member();
+
+  Config config_;
+  int observation_size_;
+  int action_count_;
+  Pcg64 acting_rng_;  // network choice, epsilon
+  Pcg64 replay_rng_;  // masks and minibatch sampling
+  ReplayBuffer replay_;
+  std::unique_ptr<Networks> networks_;  // weight initialisation has a stream of its own
+  int acting_member_ = 0;
+  long long steps_ = 0;
+  long long episodes_ = 0;
+  long long updates_ = 0;
+  Minibatch minibatch_;  // scratch of train_once
+};
+
+}  // namespace hdrl

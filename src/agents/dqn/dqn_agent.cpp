@@ -1,0 +1,299 @@
+// DDQN, TDQN and BDQN on LibTorch: the only source file that includes LibTorch's headers (they
+// take about 20 s to compile), so the networks and the whole algorithm read top to bottom here.
+
+#include "hdrl/agents/dqn/dqn_agent.hpp"
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <fmt/format.h>
+#include <torch/optim/adam.h>
+#include <torch/utils.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "double_dqn_target.hpp"
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+namespace {
+
+// Independent generator streams of one agent, derived from the run's seed.
+enum Stream : std::uint32_t { kInitStream = 1, kActingStream = 2, kReplayStream = 3 };
+
+// The Huber loss is quadratic within 1 of the target and linear beyond (Mnih et al. 2015's
+// error clipping), as in the reference baselines.
+constexpr double kHuberDelta = 1.0;
+
+// k MLPs of one shape, each layer's weights stacked as [k, in, out] so that one batched matrix
+// product (baddbmm) runs that layer of all k networks at once: no loop over the networks.
+class StackedMlp {
+ public:
+  // sizes: n, hidden..., m. Initialised as torch.nn.Linear is: every weight and bias of a layer
+  // with `in` inputs ~ U(-1/sqrt(in), 1/sqrt(in)).
+  StackedMlp(int members, const std::vector<std::int64_t>& sizes, at::Generator& generator,
+             bool trainable) {
+    for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
+      const double bound = 1.0 / std::sqrt(static_cast<double>(sizes[l]));
+      weights_.push_back(torch::empty({members, sizes[l], sizes[l + 1]})
+                             .uniform_(-bound, bound, generator)
+                             .requires_grad_(trainable));
+      biases_.push_back(torch::empty({members, 1, sizes[l + 1]})
+                            .uniform_(-bound, bound, generator)
+                            .requires_grad_(trainable));
+      activations_.push_back(torch::empty({1, sizes[l + 1]}));
+    }
+  }
+
+  // All k networks on the same B rows x [B, n]: Q-values [k, B, m].
+  torch::Tensor forward(const torch::Tensor& x) const {
+    torch::Tensor h = x.expand({weights_.front().size(0), x.size(0), x.size(1)});
+    for (std::size_t l = 0; l < weights_.size(); ++l) {
+      h = torch::baddbmm(biases_[l], h, weights_[l]);
+      if (l + 1 < weights_.size()) h.relu_();
+    }
+    return h;
+  }
+
+  // Network `member` alone on one observation x [1, n]: Q-values [1, m], written into activation
+  // buffers kept from step to step (acting runs every step and needs no gradient).
+  const torch::Tensor& forward_member(int member, const torch::Tensor& x) {
+    const torch::Tensor* h = &x;
+    for (std::size_t l = 0; l < weights_.size(); ++l) {
+      torch::addmm_out(activations_[l], biases_[l][member], *h, weights_[l][member]);
+      if (l + 1 < weights_.size()) activations_[l].relu_();
+      h = &activations_[l];
+    }
+    return *h;
+  }
+
+  // The same networks, frozen: the target networks start as a copy of the online ones.
+  StackedMlp frozen_copy() const {
+    StackedMlp copy;
+    for (std::size_t l = 0; l < weights_.size(); ++l) {
+      copy.weights_.push_back(weights_[l].detach().clone());
+      copy.biases_.push_back(biases_[l].detach().clone());
+      copy.activations_.push_back(torch::empty_like(activations_[l]));
+    }
+    return copy;
+  }
+
+  void copy_from(const StackedMlp& other) {
+    torch::NoGradGuard no_grad;
+    for (std::size_t l = 0; l < weights_.size(); ++l) {
+      weights_[l].copy_(other.weights_[l]);
+      biases_[l].copy_(other.biases_[l]);
+    }
+  }
+
+  std::vector<torch::Tensor> parameters() const {
+    std::vector<torch::Tensor> all;
+    for (std::size_t l = 0; l < weights_.size(); ++l) {
+      all.push_back(weights_[l]);
+      all.push_back(biases_[l]);
+    }
+    return all;
+  }
+
+  std::vector<float> member_parameters(int member) const {
+    std::vector<float> values;
+    for (const auto& parameter : parameters()) {
+      const torch::Tensor slice = parameter[member].contiguous();
+      const float* data = slice.data_ptr<float>();
+      values.insert(values.end(), data, data + slice.numel());
+    }
+    return values;
+  }
+
+ private:
+  StackedMlp() = default;
+
+  std::vector<torch::Tensor> weights_;      // layer l: [k, in_l, out_l]
+  std::vector<torch::Tensor> biases_;       // layer l: [k, 1, out_l]
+  std::vector<torch::Tensor> activations_;  // layer l: [1, out_l], forward_member's scratch
+};
+
+std::vector<std::int64_t> layer_sizes(const Config& config, int observation_size,
+                                      int action_count) {
+  std::vector<std::int64_t> sizes{observation_size};
+  sizes.insert(sizes.end(), config.hidden_sizes.begin(), config.hidden_sizes.end());
+  sizes.push_back(action_count);
+  return sizes;
+}
+
+const Config& validated(const Config& config) {
+  validate(config);
+  return config;
+}
+
+void require_finite(std::span<const float> values, const char* what) {
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    if (!std::isfinite(values[j])) {
+      throw Error(
+          fmt::format("{} component {} is {} (observations must be finite)", what, j, values[j]));
+    }
+  }
+}
+
+// A read-only array of the replay buffer as a tensor, without a copy.
+torch::Tensor view_of(const float* data, at::IntArrayRef sizes) {
+  return torch::from_blob(const_cast<float*>(data), sizes);
+}
+
+}  // namespace
+
+at::Tensor double_dqn_targets(const at::Tensor& next_online_q, const at::Tensor& next_target_q,
+                              const at::Tensor& rewards, const at::Tensor& not_terminated,
+                              double gamma) {
+  const at::Tensor best_action = next_online_q.argmax(2, /*keepdim=*/true);
+  const at::Tensor next_value = next_target_q.gather(2, best_action).squeeze(2);
+  return rewards + gamma * not_terminated * next_value;
+}
+
+struct DqnAgent::Networks {
+  Networks(const Config& config, const std::vector<std::int64_t>& sizes, at::Generator generator)
+      : online(config.ensemble_size, sizes, generator, true),
+        target(online.frozen_copy()),
+        optimizer(online.parameters(), torch::optim::AdamOptions(config.learning_rate)),
+        actions(torch::empty({config.batch_size}, torch::kInt64)) {
+    // Osband et al. 2018: Q = f_theta + beta * p with p a fixed random network of the same shape.
+    if (config.prior_scale > 0) prior.emplace(config.ensemble_size, sizes, generator, false);
+  }
+
+  StackedMlp online;
+  StackedMlp target;
+  std::optional<StackedMlp> prior;
+  torch::optim::Adam optimizer;
+  torch::Tensor actions;  // [B] int64: the minibatch's actions as gather indices
+};
+
+DqnAgent::DqnAgent(const Config& config, int observation_size, int action_count, std::uint64_t seed)
+    : config_(validated(config)),
+      observation_size_(observation_size),
+      action_count_(action_count),
+      acting_rng_(Pcg64::for_stream(seed, kActingStream)),
+      replay_rng_(Pcg64::for_stream(seed, kReplayStream)),
+      replay_(config.replay_capacity, observation_size, config.ensemble_size, config.mask_prob) {
+  if (action_count <= 0) throw Error(fmt::format("agent needs actions, got {}", action_count));
+  // Process-wide: every algorithm is measured on config.threads cores (1 by default).
+  torch::set_num_threads(config_.threads);
+  // Weight initialisation draws from a LibTorch generator of its own, seeded from the run's seed,
+  // so that two agents in one process do not share (or disturb) torch's global generator.
+  at::Generator generator =
+      at::detail::createCPUGenerator(Pcg64::for_stream(seed, kInitStream).next_u64());
+  networks_ = std::make_unique<Networks>(
+      config_, layer_sizes(config_, observation_size, action_count), generator);
+}
+
+DqnAgent::~DqnAgent() = default;
+
+double DqnAgent::epsilon() const {
+  if (steps_ >= config_.epsilon_decay) return config_.epsilon_min;
+  const double progress = static_cast<double>(steps_) / static_cast<double>(config_.epsilon_decay);
+  return config_.epsilon_start + progress * (config_.epsilon_min - config_.epsilon_start);
+}
+
+void DqnAgent::draw_acting_member() {
+  acting_member_ = static_cast<int>(acting_rng_.integers(0, config_.ensemble_size));
+}
+
+void DqnAgent::on_episode_start() {
+  if (config_.resample == "episode") draw_acting_member();
+}
+
+int DqnAgent::act(std::span<const float> observation) {
+  if (observation.size() != static_cast<std::size_t>(observation_size_)) {
+    throw Error(fmt::format("agent expects observations of size {}, got {}", observation_size_,
+                            observation.size()));
+  }
+  require_finite(observation, "observation");
+  if (config_.resample == "step") draw_acting_member();
+  if (acting_rng_.uniform() < epsilon()) {
+    return static_cast<int>(acting_rng_.integers(0, action_count_));
+  }
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = view_of(observation.data(), {1, observation_size_});
+  const torch::Tensor& q = networks_->online.forward_member(acting_member_, x);
+  if (networks_->prior)
+    q.add_(networks_->prior->forward_member(acting_member_, x), config_.prior_scale);
+  const float* values = q.data_ptr<float>();
+  return static_cast<int>(std::max_element(values, values + action_count_) - values);
+}
+
+void DqnAgent::observe(const Transition& transition) {
+  require_finite(transition.next_observation, "next observation");
+  if (!std::isfinite(transition.reward)) {
+    throw Error(fmt::format("reward is {} (rewards must be finite)", transition.reward));
+  }
+  replay_.add(transition.observation, transition.action, transition.reward,
+              transition.next_observation, transition.terminated, replay_rng_);
+  ++steps_;
+  if (replay_.size() >= config_.batch_size && steps_ % config_.train_every == 0) train_once();
+  if (config_.target_sync_unit == "steps" && steps_ % config_.target_sync == 0) {
+    networks_->target.copy_from(networks_->online);
+  }
+}
+
+void DqnAgent::on_episode_end() {
+  ++episodes_;
+  if (config_.target_sync_unit == "episodes" && episodes_ % config_.target_sync == 0) {
+    networks_->target.copy_from(networks_->online);
+  }
+}
+
+void DqnAgent::train_once() {
+  const std::int64_t batch = config_.batch_size;
+  const std::int64_t members = config_.ensemble_size;
+  Networks& nets = *networks_;
+  replay_.sample(config_.batch_size, replay_rng_, minibatch_);
+  const torch::Tensor states = view_of(minibatch_.states.data(), {batch, observation_size_});
+  const torch::Tensor next_states =
+      view_of(minibatch_.next_states.data(), {batch, observation_size_});
+  const torch::Tensor rewards = view_of(minibatch_.rewards.data(), {batch});
+  const torch::Tensor not_terminated =
+      1.0F -
+      torch::from_blob(minibatch_.terminated.data(), {batch}, torch::kUInt8).to(torch::kFloat);
+  std::copy(minibatch_.actions.begin(), minibatch_.actions.end(),
+            nets.actions.data_ptr<std::int64_t>());
+  const torch::Tensor taken_action = nets.actions.view({1, batch, 1}).expand({members, batch, 1});
+
+  // TD targets from the networks as they are before this update, every network its own.
+  torch::Tensor targets;
+  {
+    torch::NoGradGuard no_grad;
+    torch::Tensor next_online = nets.online.forward(next_states);
+    torch::Tensor next_target = nets.target.forward(next_states);
+    if (nets.prior) {
+      const torch::Tensor next_prior = nets.prior->forward(next_states).mul_(config_.prior_scale);
+      next_online.add_(next_prior);
+      next_target.add_(next_prior);
+    }
+    targets = double_dqn_targets(next_online, next_target, rewards, not_terminated, config_.gamma);
+    // Q = f + beta * p with p fixed: the loss on f(s, a) + beta * p(s, a) - y is the loss on
+    // f(s, a) - (y - beta * p(s, a)), so the prior moves to the target side, off the graph.
+    if (nets.prior) {
+      targets.sub_(nets.prior->forward(states).gather(2, taken_action).squeeze(2),
+                   config_.prior_scale);
+    }
+  }
+
+  const torch::Tensor q_taken = nets.online.forward(states).gather(2, taken_action).squeeze(2);
+  torch::Tensor losses = torch::huber_loss(q_taken, targets, at::Reduction::None, kHuberDelta);
+  // Each network learns from its own share of the minibatch: a masked-out transition adds nothing
+  // to that network's gradient. No parameter is shared, so the sum over networks keeps their
+  // gradients apart; dividing by B makes each network's loss its batch mean.
+  if (!replay_.masks_all_ones()) {
+    losses.mul_(view_of(minibatch_.masks.data(), {batch, members}).t());
+  }
+  const torch::Tensor loss = losses.sum().div_(static_cast<double>(batch));
+  nets.optimizer.zero_grad();
+  loss.backward();
+  nets.optimizer.step();
+  ++updates_;
+}
+
+std::vector<float> DqnAgent::member_parameters(int member) const {
+  return networks_->online.member_parameters(member);
+}
+
+}  // namespace hdrl

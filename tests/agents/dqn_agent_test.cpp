@@ -1,0 +1,145 @@
+// DqnAgent through its public interface: acting-network choice, epsilon, masks and the prior.
+
+#include "hdrl/agents/dqn/dqn_agent.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+namespace {
+
+// Small networks: these tests are about the algorithm's bookkeeping, not its capacity.
+Config small(std::string_view algorithm) {
+  Config config = preset_for(algorithm);
+  config.hidden_sizes = {16, 16};
+  config.batch_size = 4;
+  return config;
+}
+
+const std::vector<float> kObservation{0.01F, -0.02F, 0.03F, 0.04F};
+
+void feed(DqnAgent& agent, int transitions) {
+  for (int t = 0; t < transitions; ++t) {
+    const std::vector<float> next{0.01F * static_cast<float>(t), 0.0F, -0.01F, 0.02F};
+    agent.observe({kObservation, t % 2, 1.0, next, t % 7 == 6, false});
+  }
+}
+
+TEST(TdqnAgent, MayChangeItsActingNetworkBetweenSteps) {
+  DqnAgent agent(small("tdqn"), 4, 2, 0);
+  agent.on_episode_start();
+  std::set<int> members;
+  for (int t = 0; t < 50; ++t) {
+    agent.act(kObservation);
+    members.insert(agent.acting_member());
+  }
+  EXPECT_GT(members.size(), 3U);
+}
+
+TEST(BdqnAgent, KeepsItsActingNetworkForAWholeEpisode) {
+  DqnAgent agent(small("bdqn"), 4, 2, 0);
+  std::set<int> members_across_episodes;
+  for (int episode = 0; episode < 30; ++episode) {
+    agent.on_episode_start();
+    const int member = agent.acting_member();
+    for (int t = 0; t < 20; ++t) {
+      agent.act(kObservation);
+      ASSERT_EQ(agent.acting_member(), member);
+    }
+    agent.on_episode_end();
+    members_across_episodes.insert(member);
+  }
+  EXPECT_GT(members_across_episodes.size(), 3U);
+}
+
+TEST(BdqnAgent, ActsGreedily) {
+  // Without epsilon one network gives one action for one observation.
+  DqnAgent agent(small("bdqn"), 4, 3, 0);
+  agent.on_episode_start();
+  std::set<int> actions;
+  for (int t = 0; t < 50; ++t) actions.insert(agent.act(kObservation));
+  EXPECT_EQ(actions.size(), 1U);
+}
+
+TEST(DdqnAgent, DecaysEpsilonLinearlyOverItsSchedule) {
+  Config config = small("ddqn");
+  config.epsilon_decay = 100;
+  DqnAgent agent(config, 4, 2, 0);
+  EXPECT_DOUBLE_EQ(agent.epsilon(), 1.0);
+  feed(agent, 50);
+  EXPECT_NEAR(agent.epsilon(), 0.525, 1e-12);
+  feed(agent, 100);
+  EXPECT_DOUBLE_EQ(agent.epsilon(), 0.05);
+}
+
+TEST(DdqnAgent, TrainsOnceTheBufferHoldsAMinibatch) {
+  DqnAgent agent(small("ddqn"), 4, 2, 0);
+  const std::vector<float> initial = agent.member_parameters(0);
+  feed(agent, 3);
+  EXPECT_EQ(agent.updates(), 0);
+  EXPECT_EQ(agent.member_parameters(0), initial);
+  feed(agent, 5);
+  EXPECT_EQ(agent.updates(), 5);
+  EXPECT_NE(agent.member_parameters(0), initial);
+}
+
+TEST(BdqnAgent, MaskedOutNetworksKeepTheirParametersOnThatTransition) {
+  // One stored transition, sampled as a minibatch of one: each network's first update sees it
+  // exactly when its mask bit is set. (Only the first update shows this: later, Adam's momentum
+  // keeps moving a network whose gradient is zero.)
+  Config config = small("bdqn");
+  config.mask_prob = 0.5;
+  config.batch_size = 1;
+  config.replay_capacity = 1;
+  DqnAgent agent(config, 4, 2, 0);
+  std::vector<std::vector<float>> before;
+  for (int i = 0; i < config.ensemble_size; ++i) before.push_back(agent.member_parameters(i));
+  feed(agent, 1);
+  ASSERT_EQ(agent.updates(), 1);
+  const auto mask = agent.replay().mask(0);
+  std::set<int> bits(mask.begin(), mask.end());
+  ASSERT_EQ(bits, (std::set<int>{0, 1})) << "this seed should give a mixed mask";
+  for (int i = 0; i < config.ensemble_size; ++i) {
+    if (mask[static_cast<std::size_t>(i)] == 0) {
+      EXPECT_EQ(agent.member_parameters(i), before[static_cast<std::size_t>(i)]) << "network " << i;
+    } else {
+      EXPECT_NE(agent.member_parameters(i), before[static_cast<std::size_t>(i)]) << "network " << i;
+    }
+  }
+}
+
+TEST(BdqnAgent, AddsItsPriorNetworkToEveryQValue) {
+  // The same seed gives the same trainable networks with or without a prior, so any change in
+  // the greedy actions comes from the prior.
+  Config plain = small("bdqn");
+  Config with_prior = plain;
+  with_prior.prior_scale = 10.0;
+  DqnAgent without(plain, 4, 3, 1);
+  DqnAgent with(with_prior, 4, 3, 1);
+  EXPECT_EQ(without.member_parameters(0), with.member_parameters(0));
+  without.on_episode_start();
+  with.on_episode_start();
+  int differing = 0;
+  for (int t = 0; t < 50; ++t) {
+    const float x = 0.2F * static_cast<float>(t - 25);
+    const std::vector<float> observation{x, -x, 0.5F * x, 1.0F};
+    differing += without.act(observation) != with.act(observation) ? 1 : 0;
+  }
+  EXPECT_GT(differing, 0);
+  feed(with, 10);
+  EXPECT_EQ(with.updates(), 7);
+}
+
+TEST(DdqnAgent, RejectsAnObservationOfTheWrongSizeOrNotFinite) {
+  DqnAgent agent(small("ddqn"), 4, 2, 0);
+  EXPECT_THROW(agent.act(std::vector<float>{1.0F, 2.0F}), Error);
+  EXPECT_THROW(agent.act(std::vector<float>{1.0F, 2.0F, NAN, 0.0F}), Error);
+}
+
+}  // namespace
+}  // namespace hdrl
