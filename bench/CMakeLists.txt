@@ -8,3 +8,9 @@ target_link_libraries(hdc_bench PRIVATE hdrl::hdrl benchmark::benchmark_main hdr
 # env_bench: environment steps per second (LunarLander-v3 beside CartPole-v1 and Acrobot-v1).
 add_executable(env_bench env_bench.cpp)
 target_link_libraries(env_bench PRIVATE hdrl::hdrl benchmark::benchmark_main hdrl_warnings hdrl_arch)
+
+# dqn_bench: one DDQN and one BDQN (k = 10) training update on LibTorch, and one greedy action.
+if(HDRL_WITH_TORCH)
+  add_executable(dqn_bench dqn_bench.cpp)
+  target_link_libraries(dqn_bench PRIVATE hdrl_dqn benchmark::benchmark_main hdrl_warnings hdrl_arch)
+endif()
