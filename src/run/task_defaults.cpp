@@ -18,8 +18,9 @@ const TaskDefault kCartPoleScale{
 // With Eq. 5's 1/D a prior N(0, sigma^2) spreads each Q-value by sigma / sqrt(2D): 0.08 for the
 // paper's sigma = 5 at D = 2000, too little to keep the sub-models apart on CartPole.
 const TaskDefault kCartPolePrior{
-    "prior_scale=63",
-    "prior spread ~1 in Q units: no seed stuck on one action (docs/REPRODUCTION.md, tuning log)",
+    "prior_scale=150",
+    "prior spread ~2.4 in Q units: BQHD 1993 on CartPole-long over 5 seeds, against 1507 with "
+    "63 and 288 with 5 (docs/REPRODUCTION.md, tuning log)",
     {"tqhd", "bqhd"}};
 const TaskDefault kAcrobotScale{
     "obs_scale=1,1,1,1,0.3,0.15",

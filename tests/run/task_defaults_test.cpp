@@ -10,7 +10,7 @@ TEST(TaskDefaults, GiveCartPoleItsMeasuredBandwidth) {
     Config config = preset_for("bqhd");
     apply_task_defaults(config, env, "bqhd");
     EXPECT_EQ(config.obs_scale, (std::vector<double>{2, 2, 20, 3})) << env;
-    EXPECT_EQ(config.prior_scale, 63.0) << env;
+    EXPECT_EQ(config.prior_scale, 150.0) << env;
   }
 }
 
