@@ -35,10 +35,13 @@ target_compile_options(hdrl_warnings INTERFACE
 
 add_library(hdrl_arch INTERFACE)
 if(HDRL_NATIVE)
-  target_compile_options(hdrl_arch INTERFACE -march=native)
+  # GCC 12 reports false maybe-uninitialized warnings inside its own AVX-512 intrinsics header
+  # when Eigen's packet code is inlined into ours.
+  target_compile_options(hdrl_arch INTERFACE -march=native -Wno-maybe-uninitialized)
 endif()
 
 add_subdirectory(src)
+add_subdirectory(examples)
 
 if(HDRL_BUILD_TESTS)
   enable_testing()

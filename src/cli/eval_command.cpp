@@ -111,18 +111,10 @@ void run(const EvalArgs& args) {
   progress.finish();
 
   const Spread spread = spread_of(returns);
-  const double steps_per_second =
-      static_cast<double>(totals.total_steps) / std::max(totals.wall_seconds, 1e-9);
   const bool counts_landings = is_lunar_lander(args.env);
-  nlohmann::json summary{
-      {"policy", args.policy},
-      {"env", args.env},
-      {"env_options", env_options},
-      {"seed", args.seed},
-      {"episodes", totals.episodes},
-      {"total_steps", totals.total_steps},
-      {"wall_seconds", totals.wall_seconds},
-      {"steps_per_second", steps_per_second},
+  nlohmann::json summary =
+      run_summary("policy", args.policy, args.env, env_options, args.seed, totals);
+  summary.update({
       {"mean_return", spread.mean},
       {"std_return", spread.std},
       {"min_return", spread.min},
@@ -130,7 +122,7 @@ void run(const EvalArgs& args) {
       {"mean_return_last20", average.mean()},
       {"terminated", tally.terminated},
       {"truncated", tally.truncated},
-  };
+  });
   if (counts_landings) summary["landed"] = tally.at_rest;
   recorder.write_summary(summary);
 

@@ -49,7 +49,8 @@ Config build_config(const TrainArgs& args) {
 }
 
 RunLimits build_limits(const TrainArgs& args) {
-  for (const auto& [name, value] : {std::pair{"--episodes", args.episodes}, {"--steps", args.steps}}) {
+  for (const auto& [name, value] :
+       {std::pair{"--episodes", args.episodes}, {"--steps", args.steps}}) {
     if (value && *value <= 0) throw Error(fmt::format("{} must be positive, got {}", name, *value));
   }
   return {.episodes = args.episodes, .steps = args.steps};
@@ -72,34 +73,23 @@ void run(const TrainArgs& args) {
       run_training(*env, *agent, limits, args.seed, [&](const EpisodeRecord& episode) {
         recorder.record(episode);
         average.add(episode.episode_return);
-        progress.show(fmt::format("{} {} | episode {} | return {:g} | avg{} {:.1f} | {:.0f} steps/s",
-                                  args.algo, args.env, episode.episode, episode.episode_return,
-                                  kAverageWindow, average.mean(),
-                                  static_cast<double>(episode.total_steps) /
-                                      std::max(episode.wall_seconds, 1e-9)));
+        progress.show(fmt::format(
+            "{} {} | episode {} | return {:g} | avg{} {:.1f} | {:.0f} steps/s", args.algo, args.env,
+            episode.episode, episode.episode_return, kAverageWindow, average.mean(),
+            static_cast<double>(episode.total_steps) / std::max(episode.wall_seconds, 1e-9)));
       });
   progress.finish();
 
-  const double steps_per_second =
-      static_cast<double>(totals.total_steps) / std::max(totals.wall_seconds, 1e-9);
-  nlohmann::json summary{
-      {"algo", args.algo},
-      {"env", args.env},
-      {"env_options", env_options},
-      {"seed", args.seed},
-      {"episodes", totals.episodes},
-      {"total_steps", totals.total_steps},
-      {"wall_seconds", totals.wall_seconds},
-      {"steps_per_second", steps_per_second},
-      {"mean_return_last20", average.empty() ? nlohmann::json(nullptr) : nlohmann::json(average.mean())},
-      {"config", to_json(config)},
-  };
+  nlohmann::json summary = run_summary("algo", args.algo, args.env, env_options, args.seed, totals);
+  summary["mean_return_last20"] =
+      average.empty() ? nlohmann::json(nullptr) : nlohmann::json(average.mean());
+  summary["config"] = to_json(config);
   recorder.write_summary(summary);
   std::cout << fmt::format(
       "{} on {} (seed {}): {} episodes, {} steps in {:.1f} s ({:.0f} steps/s); mean return of the "
       "last {} episodes {}\nwrote {}/episodes.csv and {}/summary.json\n",
       args.algo, args.env, args.seed, totals.episodes, totals.total_steps, totals.wall_seconds,
-      steps_per_second, kAverageWindow,
+      totals.steps_per_second(), kAverageWindow,
       average.empty() ? std::string("n/a") : fmt::format("{:.2f}", average.mean()), args.out,
       args.out);
 }

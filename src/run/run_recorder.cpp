@@ -16,9 +16,10 @@ RunRecorder::RunRecorder(const fs::path& directory, bool overwrite) : directory_
   }
   for (const char* name : {"episodes.csv", "summary.json"}) {
     if (!overwrite && fs::exists(directory_ / name)) {
-      throw Error(fmt::format("'{}' already holds a run ({}): choose another --out or pass "
-                              "--overwrite",
-                              directory_.string(), name));
+      throw Error(
+          fmt::format("'{}' already holds a run ({}): choose another --out or pass "
+                      "--overwrite",
+                      directory_.string(), name));
     }
   }
   episodes_.open(directory_ / "episodes.csv", std::ios::trunc);
@@ -33,7 +34,8 @@ void RunRecorder::record(const EpisodeRecord& episode) {
   episodes_ << fmt::format("{},{},{},{},{:.6f}\n", episode.episode, episode.episode_return,
                            episode.length, episode.total_steps, episode.wall_seconds)
             << std::flush;
-  if (!episodes_) throw Error(fmt::format("writing '{}' failed", (directory_ / "episodes.csv").string()));
+  if (!episodes_)
+    throw Error(fmt::format("writing '{}' failed", (directory_ / "episodes.csv").string()));
 }
 
 void RunRecorder::write_summary(const nlohmann::json& summary) const {
@@ -45,6 +47,21 @@ void RunRecorder::write_summary(const nlohmann::json& summary) const {
     if (!out) throw Error(fmt::format("cannot write '{}'", temporary.string()));
   }
   fs::rename(temporary, final_path);
+}
+
+nlohmann::json run_summary(const std::string& who_key, const std::string& who,
+                           const std::string& env, const EnvOptions& env_options,
+                           std::uint64_t seed, const RunTotals& totals) {
+  return {
+      {who_key, who},
+      {"env", env},
+      {"env_options", env_options},
+      {"seed", seed},
+      {"episodes", totals.episodes},
+      {"total_steps", totals.total_steps},
+      {"wall_seconds", totals.wall_seconds},
+      {"steps_per_second", totals.steps_per_second()},
+  };
 }
 
 }  // namespace hdrl

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "hdrl/run/train_loop.hpp"
 
@@ -26,6 +27,11 @@ class RunRecorder {
   std::filesystem::path directory_;
   std::ofstream episodes_;
 };
+
+// The fields every summary.json shares: who ran where, and the run's totals.
+nlohmann::json run_summary(const std::string& who_key, const std::string& who,
+                           const std::string& env, const EnvOptions& env_options,
+                           std::uint64_t seed, const RunTotals& totals);
 
 inline constexpr const char* kEpisodesHeader = "episode,return,length,total_steps,wall_seconds";
 

@@ -2,6 +2,7 @@
 
 // The loop that connects an environment and an agent: it knows neither HDC nor DQN.
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -32,6 +33,10 @@ struct RunTotals {
   long long episodes = 0;
   long long total_steps = 0;
   double wall_seconds = 0.0;
+
+  double steps_per_second() const {
+    return static_cast<double>(total_steps) / std::max(wall_seconds, 1e-9);
+  }
 };
 
 using EpisodeCallback = std::function<void(const EpisodeRecord&)>;
