@@ -1,14 +1,15 @@
 #include "hdrl/config.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <fmt/format.h>
-#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
-#include <toml++/toml.h>
 
 #include "hdrl/error.hpp"
 
@@ -31,22 +32,21 @@ std::vector<ConfigKey> make_keys() {
        Range{1, 1024}},
       {"prior_scale", &Config::prior_scale,
        "sigma, standard deviation of the fixed prior hypervectors; TDQN/BDQN: beta, the weight "
-       "of a fixed random prior network added to each Q (0 = no prior)", Range{0, kInf}},
+       "of a fixed random prior network added to each Q (0 = no prior)",
+       Range{0, kInf, false, true}},
       {"mask_prob", &Config::mask_prob, "p, Bernoulli probability of the bootstrap mask",
        Range{0, 1, true, false}},
       {"model_init", &Config::model_init,
-       "HDC: initial model hypervectors, N(0,1) entries or zeros",
-       Choices{"normal", "zero"}},
+       "HDC: initial model hypervectors, N(0,1) entries or zeros", Choices{"normal", "zero"}},
       {"bias_phase", &Config::bias_phase,
-       "HDC: the encoder's fixed random phase offset b ~ U[0, 2pi)",
-       std::monostate{}},
+       "HDC: the encoder's fixed random phase offset b ~ U[0, 2pi)", std::monostate{}},
       {"resample", &Config::resample,
        "when the acting sub-model is re-drawn: every step (TQHD, TDQN) or every episode (BQHD, "
        "BDQN)",
        Choices{"step", "episode"}},
       {"learning_rate", &Config::learning_rate,
        "eta, step size of the TD update (Eq. 4); the DQNs: Adam's learning rate",
-       Range{0, kInf, true, false}},
+       Range{0, kInf, true, true}},
       {"gamma", &Config::gamma, "discount", Range{0, 1}},
       {"batch_size", &Config::batch_size, "transitions per training update", Range{1, 1 << 16}},
       {"train_every", &Config::train_every, "environment steps between training updates",
@@ -81,7 +81,8 @@ const ConfigKey& find_key(std::string_view name) {
   }
   std::vector<std::string_view> names;
   for (const auto& key : config_keys()) names.push_back(key.name);
-  throw Error(fmt::format("unknown config key '{}' (known keys: {})", name, fmt::join(names, ", ")));
+  throw Error(
+      fmt::format("unknown config key '{}' (known keys: {})", name, fmt::join(names, ", ")));
 }
 
 std::string_view trim(std::string_view text) {
@@ -130,7 +131,8 @@ std::vector<T> parse_list(std::string_view key, std::string_view text,
   std::size_t start = 0;
   while (start <= text.size()) {
     const auto comma = text.find(',', start);
-    const auto item = text.substr(start, comma == std::string_view::npos ? text.npos : comma - start);
+    const auto item =
+        text.substr(start, comma == std::string_view::npos ? text.npos : comma - start);
     values.push_back(parse_item(key, item));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
@@ -150,8 +152,10 @@ void set_from_toml(Config& config, const ConfigKey& key, const toml::node& node)
       Overloaded{
           [&](int Config::*field) {
             const auto value = node.value<int64_t>();
-            if (!node.is_integer() || !value) throw Error(toml_type_error(key.name, "an integer", where));
-            if (*value < std::numeric_limits<int>::min() || *value > std::numeric_limits<int>::max())
+            if (!node.is_integer() || !value)
+              throw Error(toml_type_error(key.name, "an integer", where));
+            if (*value < std::numeric_limits<int>::min() ||
+                *value > std::numeric_limits<int>::max())
               throw Error(toml_type_error(key.name, "an integer that fits in 32 bits", where));
             config.*field = static_cast<int>(*value);
           },
@@ -168,12 +172,14 @@ void set_from_toml(Config& config, const ConfigKey& key, const toml::node& node)
           },
           [&](std::string Config::*field) {
             const auto value = node.value<std::string>();
-            if (!node.is_string() || !value) throw Error(toml_type_error(key.name, "a string", where));
+            if (!node.is_string() || !value)
+              throw Error(toml_type_error(key.name, "a string", where));
             config.*field = *value;
           },
           [&](std::vector<double> Config::*field) {
             const auto* array = node.as_array();
-            if (array == nullptr) throw Error(toml_type_error(key.name, "an array of numbers", where));
+            if (array == nullptr)
+              throw Error(toml_type_error(key.name, "an array of numbers", where));
             std::vector<double> values;
             for (const auto& element : *array) {
               const auto value = element.value<double>();
@@ -190,7 +196,8 @@ void set_from_toml(Config& config, const ConfigKey& key, const toml::node& node)
             std::vector<int> values;
             for (const auto& element : *array) {
               const auto value = *element.value<int64_t>();
-              if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
+              if (value < std::numeric_limits<int>::min() ||
+                  value > std::numeric_limits<int>::max())
                 throw Error(toml_type_error(key.name, "integers that fit in 32 bits", where));
               values.push_back(static_cast<int>(value));
             }
@@ -201,15 +208,16 @@ void set_from_toml(Config& config, const ConfigKey& key, const toml::node& node)
 }
 
 std::string type_name(const ConfigField& field) {
-  return std::visit(Overloaded{
-                        [](int Config::*) { return std::string("integer"); },
-                        [](double Config::*) { return std::string("number"); },
-                        [](bool Config::*) { return std::string("bool"); },
-                        [](std::string Config::*) { return std::string("choice"); },
-                        [](std::vector<double> Config::*) { return std::string("list of numbers"); },
-                        [](std::vector<int> Config::*) { return std::string("list of integers"); },
-                    },
-                    field);
+  return std::visit(
+      Overloaded{
+          [](int Config::*) { return std::string("integer"); },
+          [](double Config::*) { return std::string("number"); },
+          [](bool Config::*) { return std::string("bool"); },
+          [](std::string Config::*) { return std::string("choice"); },
+          [](std::vector<double> Config::*) { return std::string("list of numbers"); },
+          [](std::vector<int> Config::*) { return std::string("list of integers"); },
+      },
+      field);
 }
 
 std::string allowed_text(const ConfigKey& key) {
@@ -360,8 +368,8 @@ void validate(const Config& config) {
       const bool below = range->low_open ? !(value > range->low) : !(value >= range->low);
       const bool above = range->high_open ? !(value < range->high) : !(value <= range->high);
       if (below || above) {
-        throw Error(fmt::format("config key '{}' = {} is outside {}", key.name, value,
-                                allowed_text(key)));
+        throw Error(
+            fmt::format("config key '{}' = {} is outside {}", key.name, value, allowed_text(key)));
       }
     } else if (const auto* choices = std::get_if<std::vector<std::string_view>>(&key.allowed)) {
       const auto& value = config.*std::get<std::string Config::*>(key.field);
@@ -372,7 +380,8 @@ void validate(const Config& config) {
     }
   }
   for (const double scale : config.obs_scale) {
-    if (!std::isfinite(scale)) throw Error("config key 'obs_scale' holds a value that is not finite");
+    if (!std::isfinite(scale))
+      throw Error("config key 'obs_scale' holds a value that is not finite");
   }
   for (const int width : config.hidden_sizes) {
     if (width < 1 || width > (1 << 16)) {

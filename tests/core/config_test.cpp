@@ -107,6 +107,8 @@ INSTANTIATE_TEST_SUITE_P(
                       OutOfRange{"prior_scale=-1", "'prior_scale' = -1"},
                       OutOfRange{"gamma=1.01", "'gamma'"},
                       OutOfRange{"learning_rate=0", "'learning_rate'"},
+                      OutOfRange{"learning_rate=inf", "'learning_rate' = inf"},
+                      OutOfRange{"prior_scale=inf", "'prior_scale' = inf"},
                       OutOfRange{"batch_size=0", "'batch_size'"},
                       OutOfRange{"model_init=uniform", "'model_init' = 'uniform' is not one of"},
                       OutOfRange{"resample=never", "'resample'"},
@@ -119,7 +121,8 @@ TEST(Config, AcceptsEveryPreset) {
 
 TEST(Config, ReadsKeysFromToml) {
   Config config;
-  apply_toml_text(config, "dim = 3000\nprior_scale = 63\nobs_scale = [2, 2, 20, 3]\nresample = \"step\"\n",
+  apply_toml_text(config,
+                  "dim = 3000\nprior_scale = 63\nobs_scale = [2, 2, 20, 3]\nresample = \"step\"\n",
                   "test.toml");
   EXPECT_EQ(config.dim, 3000);
   EXPECT_EQ(config.prior_scale, 63.0);
