@@ -1,35 +1,16 @@
 #include "hdrl/agents/hdc_agent.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "hdrl/agents/agent_support.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
-namespace {
 
-// Independent generator streams of one agent, derived from the run's seed.
-enum Stream : std::uint32_t { kInitStream = 1, kActingStream = 2, kReplayStream = 3 };
-
-const Config& validated(const Config& config) {
-  validate(config);
-  return config;
-}
-
-void require_finite(std::span<const float> observation, const char* what) {
-  for (std::size_t j = 0; j < observation.size(); ++j) {
-    if (!std::isfinite(observation[j])) {
-      throw Error(fmt::format("{} component {} is {} (observations must be finite)", what, j,
-                              observation[j]));
-    }
-  }
-}
-
-}  // namespace
-
-HdcAgent::HdcAgent(const Config& config, int observation_size, int action_count,
-                   std::uint64_t seed)
+HdcAgent::HdcAgent(const Config& config, int observation_size, int action_count, std::uint64_t seed)
     : config_(validated(config)),
       action_count_(action_count),
       init_rng_(Pcg64::for_stream(seed, kInitStream)),
@@ -41,11 +22,7 @@ HdcAgent::HdcAgent(const Config& config, int observation_size, int action_count,
                 config.prior_scale, init_rng_),
       replay_(config.replay_capacity, observation_size, config.ensemble_size, config.mask_prob) {}
 
-double HdcAgent::epsilon() const {
-  if (steps_ >= config_.epsilon_decay) return config_.epsilon_min;
-  const double progress = static_cast<double>(steps_) / static_cast<double>(config_.epsilon_decay);
-  return config_.epsilon_start + progress * (config_.epsilon_min - config_.epsilon_start);
-}
+double HdcAgent::epsilon() const { return linear_epsilon(config_, steps_); }
 
 void HdcAgent::draw_acting_member() {
   acting_member_ = static_cast<int>(acting_rng_.integers(0, config_.ensemble_size));
@@ -56,11 +33,7 @@ void HdcAgent::on_episode_start() {
 }
 
 int HdcAgent::act(std::span<const float> observation) {
-  if (observation.size() != static_cast<std::size_t>(encoder_.input_size())) {
-    throw Error(fmt::format("agent expects observations of size {}, got {}",
-                            encoder_.input_size(), observation.size()));
-  }
-  require_finite(observation, "observation");
+  require_observation(observation, encoder_.input_size());
   if (config_.resample == "step") draw_acting_member();
   if (acting_rng_.uniform() < epsilon()) {
     return static_cast<int>(acting_rng_.integers(0, action_count_));

@@ -13,13 +13,11 @@
 #include <optional>
 
 #include "double_dqn_target.hpp"
+#include "hdrl/agents/agent_support.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
 namespace {
-
-// Independent generator streams of one agent, derived from the run's seed.
-enum Stream : std::uint32_t { kInitStream = 1, kActingStream = 2, kReplayStream = 3 };
 
 // The Huber loss is quadratic within 1 of the target and linear beyond (Mnih et al. 2015's
 // error clipping), as in the reference baselines.
@@ -121,20 +119,6 @@ std::vector<std::int64_t> layer_sizes(const Config& config, int observation_size
   return sizes;
 }
 
-const Config& validated(const Config& config) {
-  validate(config);
-  return config;
-}
-
-void require_finite(std::span<const float> values, const char* what) {
-  for (std::size_t j = 0; j < values.size(); ++j) {
-    if (!std::isfinite(values[j])) {
-      throw Error(
-          fmt::format("{} component {} is {} (observations must be finite)", what, j, values[j]));
-    }
-  }
-}
-
 // A read-only array of the replay buffer as a tensor, without a copy.
 torch::Tensor view_of(const float* data, at::IntArrayRef sizes) {
   return torch::from_blob(const_cast<float*>(data), sizes);
@@ -187,11 +171,7 @@ DqnAgent::DqnAgent(const Config& config, int observation_size, int action_count,
 
 DqnAgent::~DqnAgent() = default;
 
-double DqnAgent::epsilon() const {
-  if (steps_ >= config_.epsilon_decay) return config_.epsilon_min;
-  const double progress = static_cast<double>(steps_) / static_cast<double>(config_.epsilon_decay);
-  return config_.epsilon_start + progress * (config_.epsilon_min - config_.epsilon_start);
-}
+double DqnAgent::epsilon() const { return linear_epsilon(config_, steps_); }
 
 void DqnAgent::draw_acting_member() {
   acting_member_ = static_cast<int>(acting_rng_.integers(0, config_.ensemble_size));
@@ -202,11 +182,7 @@ void DqnAgent::on_episode_start() {
 }
 
 int DqnAgent::act(std::span<const float> observation) {
-  if (observation.size() != static_cast<std::size_t>(observation_size_)) {
-    throw Error(fmt::format("agent expects observations of size {}, got {}", observation_size_,
-                            observation.size()));
-  }
-  require_finite(observation, "observation");
+  require_observation(observation, observation_size_);
   if (config_.resample == "step") draw_acting_member();
   if (acting_rng_.uniform() < epsilon()) {
     return static_cast<int>(acting_rng_.integers(0, action_count_));
