@@ -85,11 +85,14 @@ TEST(HdcAgent, DrawsABernoulliMaskForEveryStoredTransition) {
   HdcAgent agent(config, 4, 2, 0);
   feed(agent, 400);
   int ones = 0;
-  std::set<std::vector<std::uint8_t>> distinct;
+  std::set<std::uint64_t> distinct;  // each mask as the bits of one integer (k <= 64)
   for (int i = 0; i < agent.replay().size(); ++i) {
-    const auto mask = agent.replay().mask(i);
-    for (const auto bit : mask) ones += bit;
-    distinct.emplace(mask.begin(), mask.end());
+    std::uint64_t bits = 0;
+    for (const auto bit : agent.replay().mask(i)) {
+      ones += bit;
+      bits = (bits << 1U) | bit;
+    }
+    distinct.insert(bits);
   }
   EXPECT_NEAR(ones / (400.0 * config.ensemble_size), 0.5, 0.05);
   EXPECT_GT(distinct.size(), 100U);

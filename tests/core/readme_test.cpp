@@ -1,5 +1,6 @@
 // The README's tables must keep up with the code they describe.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -23,14 +24,14 @@ TEST(Readme, DocumentsEveryConfigKey) {
   const std::string text = readme();
   ASSERT_FALSE(text.empty());
   for (const auto& key : config_keys()) {
-    EXPECT_NE(text.find("`" + std::string(key.name) + "`"), std::string::npos) << key.name;
+    EXPECT_NE(text.find(fmt::format("`{}`", key.name)), std::string::npos) << key.name;
   }
 }
 
 TEST(Readme, ListsEveryRegisteredEnvironment) {
   const std::string text = readme();
   for (const auto& env : registered_envs()) {
-    EXPECT_NE(text.find("`" + env.name + "`"), std::string::npos) << env.name;
+    EXPECT_NE(text.find(fmt::format("`{}`", env.name)), std::string::npos) << env.name;
   }
 }
 
