@@ -35,9 +35,11 @@ target_compile_options(hdrl_warnings INTERFACE
 
 add_library(hdrl_arch INTERFACE)
 if(HDRL_NATIVE)
-  # GCC 12 reports false maybe-uninitialized warnings inside its own AVX-512 intrinsics header
-  # when Eigen's packet code is inlined into ours.
-  target_compile_options(hdrl_arch INTERFACE -march=native -Wno-maybe-uninitialized)
+  # GCC 12's own AVX-512 intrinsics header declares self-initialised placeholders (GCC bug
+  # 105593, fixed in 13), reported as (maybe-)uninitialized wherever Eigen's packet code is
+  # inlined into ours; the portable build keeps both warnings for our code.
+  target_compile_options(hdrl_arch INTERFACE -march=native -Wno-uninitialized
+                                             -Wno-maybe-uninitialized)
 endif()
 
 add_subdirectory(src)
