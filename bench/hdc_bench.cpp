@@ -22,7 +22,8 @@ RowMatrix random_states(int rows) {
   Pcg64 rng(1);
   RowMatrix states(rows, kObservationSize);
   for (int r = 0; r < rows; ++r) {
-    for (int j = 0; j < kObservationSize; ++j) states(r, j) = static_cast<float>(rng.uniform(-1, 1));
+    for (int j = 0; j < kObservationSize; ++j)
+      states(r, j) = static_cast<float>(rng.uniform(-1, 1));
   }
   return states;
 }
@@ -46,7 +47,11 @@ void BM_Encode(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * rows);
 }
-BENCHMARK(BM_Encode)->Args({2000, 1})->Args({2000, 2 * kBatch})->Args({6000, 1})->Args({6000, 2 * kBatch});
+BENCHMARK(BM_Encode)
+    ->Args({2000, 1})
+    ->Args({2000, 2 * kBatch})
+    ->Args({6000, 1})
+    ->Args({6000, 2 * kBatch});
 
 // Args: dim, members.
 void BM_QValuesOfAMinibatch(benchmark::State& state) {

@@ -7,12 +7,11 @@
 // names, types, ranges and meanings used by validation, --help and the docs.
 
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 namespace hdrl {
 
@@ -34,7 +33,7 @@ struct Config {
   double epsilon_start = 0.0;
   int epsilon_decay = 10000;
   double epsilon_min = 0.0;
-  std::vector<double> obs_scale;  // empty: observations are encoded as they are
+  std::vector<double> obs_scale;            // empty: observations are encoded as they are
   std::vector<int> hidden_sizes{128, 256};  // the DQNs' hidden layers (spec section 5)
   int threads = 1;                          // the DQNs' LibTorch threads
 

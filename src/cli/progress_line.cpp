@@ -1,7 +1,8 @@
 #include "progress_line.hpp"
 
-#include <cstdio>
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace hdrl::cli {
 

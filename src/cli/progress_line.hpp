@@ -12,7 +12,7 @@ class ProgressLine {
  public:
   ProgressLine();  // enabled when stdout is a terminal
   void show(const std::string& text, bool force = false);
-  void finish();   // leaves the last line standing and moves to the next
+  void finish();  // leaves the last line standing and moves to the next
 
  private:
   bool enabled_;

@@ -1,6 +1,7 @@
 #include "hdrl/hdc/phasor_encoder.hpp"
 
 #include <fmt/format.h>
+
 #include <numbers>
 
 #include "hdrl/error.hpp"
@@ -11,8 +12,8 @@ PhasorEncoder::PhasorEncoder(int input_size, int dim, bool bias_phase,
                              std::span<const double> obs_scale, Pcg64& rng)
     : theta_(input_size, dim), bias_(Eigen::RowVectorXf::Zero(dim)) {
   if (input_size <= 0 || dim <= 0) {
-    throw Error(fmt::format("encoder needs a positive input size and dim, got {} and {}",
-                            input_size, dim));
+    throw Error(
+        fmt::format("encoder needs a positive input size and dim, got {} and {}", input_size, dim));
   }
   if (!obs_scale.empty() && obs_scale.size() != static_cast<std::size_t>(input_size)) {
     throw Error(fmt::format("obs_scale has {} values but the observation has {}", obs_scale.size(),
@@ -31,8 +32,8 @@ PhasorEncoder::PhasorEncoder(int input_size, int dim, bool bias_phase,
 
 void PhasorEncoder::encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix& features) const {
   if (states.cols() != theta_.rows()) {
-    throw Error(fmt::format("encoder expects states of size {}, got {}", theta_.rows(),
-                            states.cols()));
+    throw Error(
+        fmt::format("encoder expects states of size {}, got {}", theta_.rows(), states.cols()));
   }
   const Eigen::Index d = theta_.cols();
   phases_.noalias() = states * theta_;

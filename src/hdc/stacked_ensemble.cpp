@@ -1,7 +1,8 @@
 #include "hdrl/hdc/stacked_ensemble.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "hdrl/error.hpp"
 
@@ -11,8 +12,8 @@ StackedEnsemble::StackedEnsemble(int members, int actions, int dim, ModelInit in
                                  double prior_scale, Pcg64& rng)
     : members_(members), actions_(actions), dim_(dim) {
   if (members <= 0 || actions <= 0 || dim <= 0) {
-    throw Error(fmt::format("ensemble needs positive sizes, got k={} m={} D={}", members, actions,
-                            dim));
+    throw Error(
+        fmt::format("ensemble needs positive sizes, got k={} m={} D={}", members, actions, dim));
   }
   const Eigen::Index rows = Eigen::Index{members} * actions;
   const Eigen::Index cols = 2 * Eigen::Index{dim};
@@ -73,7 +74,8 @@ void StackedEnsemble::td_update(const EncodedBatch& batch, float learning_rate, 
     const bool terminal = batch.terminated[static_cast<std::size_t>(b)] != 0;
     for (Eigen::Index i = 0; i < k; ++i) {
       float best_next = target_q_(b, i);
-      for (Eigen::Index a = 1; a < actions_; ++a) best_next = std::max(best_next, target_q_(b, a * k + i));
+      for (Eigen::Index a = 1; a < actions_; ++a)
+        best_next = std::max(best_next, target_q_(b, a * k + i));
       const float target = reward + (terminal ? 0.0F : gamma * best_next * inv_dim);
       const float mask = batch.masks == nullptr ? 1.0F : (*batch.masks)(b, i);
       coefficients_(i, b) = learning_rate * mask * (target - online_q_(b, i) * inv_dim);

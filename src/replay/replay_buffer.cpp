@@ -1,7 +1,8 @@
 #include "hdrl/replay/replay_buffer.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "hdrl/error.hpp"
 
@@ -19,9 +20,10 @@ ReplayBuffer::ReplayBuffer(int capacity, int observation_size, int members, doub
       terminated_(static_cast<std::size_t>(capacity)),
       masks_(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(members), 1) {
   if (capacity <= 0 || observation_size <= 0 || members <= 0) {
-    throw Error(fmt::format("replay buffer needs positive sizes, got capacity {}, observation {}, "
-                            "members {}",
-                            capacity, observation_size, members));
+    throw Error(
+        fmt::format("replay buffer needs positive sizes, got capacity {}, observation {}, "
+                    "members {}",
+                    capacity, observation_size, members));
   }
 }
 
@@ -41,7 +43,8 @@ void ReplayBuffer::add(std::span<const float> state, int action, double reward,
   terminated_[slot] = terminated ? 1 : 0;
   if (!masks_all_ones()) {
     for (std::size_t i = 0; i < static_cast<std::size_t>(members_); ++i) {
-      masks_[slot * static_cast<std::size_t>(members_) + i] = mask_rng.bernoulli(mask_prob_) ? 1 : 0;
+      masks_[slot * static_cast<std::size_t>(members_) + i] =
+          mask_rng.bernoulli(mask_prob_) ? 1 : 0;
     }
   }
   next_ = (next_ + 1) % capacity_;
@@ -72,14 +75,16 @@ void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
     out.rewards[row] = rewards_[slot];
     out.terminated[row] = terminated_[slot];
     for (int i = 0; i < members_; ++i) {
-      out.masks(b, i) = masks_[slot * static_cast<std::size_t>(members_) + static_cast<std::size_t>(i)];
+      out.masks(b, i) =
+          masks_[slot * static_cast<std::size_t>(members_) + static_cast<std::size_t>(i)];
     }
   }
 }
 
 std::span<const std::uint8_t> ReplayBuffer::mask(int i) const {
   const auto members = static_cast<std::size_t>(members_);
-  return std::span<const std::uint8_t>(masks_).subspan(static_cast<std::size_t>(i) * members, members);
+  return std::span<const std::uint8_t>(masks_).subspan(static_cast<std::size_t>(i) * members,
+                                                       members);
 }
 
 }  // namespace hdrl

@@ -1,11 +1,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 #include "../support/command.hpp"
 
@@ -20,8 +20,8 @@ class TrainCommand : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("hdrl-train-" + std::to_string(getpid()) + "-" + test->name());
+    dir_ =
+        fs::temp_directory_path() / ("hdrl-train-" + std::to_string(getpid()) + "-" + test->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -51,9 +51,8 @@ class TrainCommand : public ::testing::Test {
 };
 
 TEST_F(TrainCommand, WritesEpisodesCsvAndSummaryJson) {
-  const auto result =
-      run_hdrl("train --algo bqhd --env CartPole-v1 --episodes 5 --seed 1 --set dim=256 --out " +
-               out());
+  const auto result = run_hdrl(
+      "train --algo bqhd --env CartPole-v1 --episodes 5 --seed 1 --set dim=256 --out " + out());
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const std::string csv = read(dir_ / "run" / "episodes.csv");
   EXPECT_TRUE(csv.starts_with("episode,return,length,total_steps,wall_seconds\n1,"));
@@ -95,7 +94,8 @@ TEST_F(TrainCommand, IsBitForBitRepeatableForTheSameSeed) {
 }
 
 TEST_F(TrainCommand, RefusesToOverwriteARunUnlessAsked) {
-  const std::string args = "train --algo bqhd --env Chain-10 --episodes 2 --set dim=64 --out " + out();
+  const std::string args =
+      "train --algo bqhd --env Chain-10 --episodes 2 --set dim=64 --out " + out();
   ASSERT_EQ(run_hdrl(args).exit_code, 0);
   const std::string before = read(dir_ / "run" / "episodes.csv");
   const auto again = run_hdrl(args);
@@ -130,30 +130,49 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, TrainCommandRejects,
     ::testing::Values(
         BadInput{"UnknownVerb", "frobnicate", "frobnicate"},
-        BadInput{"UnknownFlag", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --frob 1",
+        BadInput{"UnknownFlag",
+                 "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --frob 1",
                  "--frob"},
         BadInput{"UnknownAlgo", "train --algo dqn9 --env CartPole-v1 --episodes 2 --out {dir}/run",
                  "unknown algorithm 'dqn9'"},
-        BadInput{"UnknownEnv", "train --algo bqhd --env Pong-v5 --episodes 2 --out {dir}/run", "Pong-v5"},
-        BadInput{"NegativeEpisodes", "train --algo bqhd --env CartPole-v1 --episodes -3 --out {dir}/run",
+        BadInput{"UnknownEnv", "train --algo bqhd --env Pong-v5 --episodes 2 --out {dir}/run",
+                 "Pong-v5"},
+        BadInput{"NegativeEpisodes",
+                 "train --algo bqhd --env CartPole-v1 --episodes -3 --out {dir}/run",
                  "--episodes must be positive"},
-        BadInput{"NoLimit", "train --algo bqhd --env CartPole-v1 --out {dir}/run", "--episodes N or --steps N"},
-        BadInput{"DimZero", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set dim=0",
+        BadInput{"NoLimit", "train --algo bqhd --env CartPole-v1 --out {dir}/run",
+                 "--episodes N or --steps N"},
+        BadInput{"DimZero",
+                 "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set dim=0",
                  "'dim' = 0 is outside"},
-        BadInput{"MaskProbZero", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set mask_prob=0",
-                 "'mask_prob' = 0 is outside (0, 1]"},
-        BadInput{"MaskProbAboveOne", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set mask_prob=1.2",
-                 "'mask_prob' = 1.2"},
-        BadInput{"NegativePriorScale", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set prior_scale=-1",
-                 "'prior_scale' = -1"},
-        BadInput{"UnknownConfigKey", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set colour=red",
-                 "unknown config key 'colour'"},
-        BadInput{"MissingConfigFile", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --config {dir}/none.toml",
+        BadInput{
+            "MaskProbZero",
+            "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set mask_prob=0",
+            "'mask_prob' = 0 is outside (0, 1]"},
+        BadInput{
+            "MaskProbAboveOne",
+            "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set mask_prob=1.2",
+            "'mask_prob' = 1.2"},
+        BadInput{
+            "NegativePriorScale",
+            "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set prior_scale=-1",
+            "'prior_scale' = -1"},
+        BadInput{
+            "UnknownConfigKey",
+            "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set colour=red",
+            "unknown config key 'colour'"},
+        BadInput{"MissingConfigFile",
+                 "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --config "
+                 "{dir}/none.toml",
                  "does not exist"},
-        BadInput{"ObsScaleOfWrongLength", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set obs_scale=1,2",
-                 "obs_scale has 2 values but the observation has 4"},
-        BadInput{"MalformedEnvOpt", "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --env-opt novalue",
-                 "not of the form key=value"}),
+        BadInput{
+            "ObsScaleOfWrongLength",
+            "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set obs_scale=1,2",
+            "obs_scale has 2 values but the observation has 4"},
+        BadInput{
+            "MalformedEnvOpt",
+            "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --env-opt novalue",
+            "not of the form key=value"}),
     [](const ::testing::TestParamInfo<BadInput>& param) { return std::string(param.param.name); });
 
 TEST_F(TrainCommand, RejectsMalformedTomlNamingTheFile) {

@@ -92,8 +92,8 @@ TEST(StackedEnsemble, QValuesOfAMinibatchMatchEq5ForEverySubModelAndAction) {
   for (int b = 0; b < kBatch; ++b) {
     for (int i = 0; i < kMembers; ++i) {
       for (int a = 0; a < kActions; ++a) {
-        EXPECT_NEAR(q(b, f.ensemble.row(i, a)), reference_q(hypervector(f.features, b), model[i][a]),
-                    1e-5);
+        EXPECT_NEAR(q(b, f.ensemble.row(i, a)),
+                    reference_q(hypervector(f.features, b), model[i][a]), 1e-5);
       }
     }
   }
@@ -121,7 +121,8 @@ TEST(StackedEnsemble, TdUpdateMatchesThePerSamplePerSubModelEquation) {
     const auto s_next = hypervector(f.next_features, b);
     for (int i = 0; i < kMembers; ++i) {
       double best_next = -1e300;
-      for (int a = 0; a < kActions; ++a) best_next = std::max(best_next, reference_q(s_next, target[i][a]));
+      for (int a = 0; a < kActions; ++a)
+        best_next = std::max(best_next, reference_q(s_next, target[i][a]));
       const double q_target = f.rewards[b] + (f.terminated[b] ? 0.0 : kGamma * best_next);
       const double q_hat = reference_q(s, online[i][f.actions[b]]);
       const double step = kLearningRate * f.masks(b, i) * (q_target - q_hat);

@@ -21,19 +21,16 @@ TEST(LearningSmoke, BqhdReachesAMovingAverageOf195OnCartPole) {
   MovingAverage average(20);
   double best_average = 0.0;
   long long solved_at = 0;
-  const RunLimits limits{
-      .episodes = kEpisodeBudget,
-      .stop_when = [&](const EpisodeRecord& e) {
-        average.add(e.episode_return);
-        if (e.episode < 20) return false;
-        best_average = std::max(best_average, average.mean());
-        if (average.mean() >= 195.0) solved_at = e.episode;
-        return solved_at > 0;
-      }};
+  const RunLimits limits{.episodes = kEpisodeBudget, .stop_when = [&](const EpisodeRecord& e) {
+                           average.add(e.episode_return);
+                           if (e.episode < 20) return false;
+                           best_average = std::max(best_average, average.mean());
+                           if (average.mean() >= 195.0) solved_at = e.episode;
+                           return solved_at > 0;
+                         }};
   const RunTotals totals = run_training(*env, *agent, limits, kSeed, nullptr);
   EXPECT_GT(solved_at, 0) << "best 20-episode average " << best_average << " after "
-                          << totals.episodes
-                          << " episodes";
+                          << totals.episodes << " episodes";
 }
 
 }  // namespace

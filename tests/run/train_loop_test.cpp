@@ -22,8 +22,8 @@ class ScriptedEnv final : public Env {
     ++t_;
     const bool end = t_ == length_;
     const bool terminal_episode = seeds.size() % 2 == 1;
-    return {{static_cast<float>(t_)}, 1.0 + action, end && terminal_episode,
-            end && !terminal_episode};
+    return {
+        {static_cast<float>(t_)}, 1.0 + action, end && terminal_episode, end && !terminal_episode};
   }
   const BoxSpace& observation_space() const override { return space_; }
   const DiscreteSpace& action_space() const override { return actions_; }

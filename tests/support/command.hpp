@@ -2,10 +2,11 @@
 
 // Runs the built hdrl command in a shell and captures what it printed and how it exited.
 
+#include <sys/wait.h>
+
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 namespace hdrl::testing {
 
@@ -23,7 +24,8 @@ inline CommandResult run_hdrl(const std::string& arguments, const std::string& s
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer{};
   std::size_t count = 0;
-  while ((count = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), count);
+  while ((count = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), count);
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;

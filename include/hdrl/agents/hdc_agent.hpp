@@ -48,9 +48,9 @@ class HdcAgent final : public Agent {
 
   Config config_;
   int action_count_;
-  Pcg64 init_rng_;     // encoder and model initialisation
-  Pcg64 acting_rng_;   // sub-model choice, epsilon, ties
-  Pcg64 replay_rng_;   // masks and minibatch sampling
+  Pcg64 init_rng_;    // encoder and model initialisation
+  Pcg64 acting_rng_;  // sub-model choice, epsilon, ties
+  Pcg64 replay_rng_;  // masks and minibatch sampling
   PhasorEncoder encoder_;
   StackedEnsemble ensemble_;
   ReplayBuffer replay_;

@@ -2,8 +2,8 @@
 
 // FHRR phasor encoding (spec section 1): S = exp(i (Theta^T s + b)), with Theta ~ N(0, 1)^{n x D}
 // and an optional fixed phase offset b ~ U[0, 2 pi). A complex hypervector is kept as its real
-// features [cos(phi) | sin(phi)] (1 x 2D), because then Re(S . conj(W)) = [cos | sin] . [Re W | Im W]
-// and every similarity of a minibatch is one real matrix product (spec section 4).
+// features [cos(phi) | sin(phi)] (1 x 2D), because then Re(S . conj(W)) = [cos | sin] . [Re W | Im
+// W] and every similarity of a minibatch is one real matrix product (spec section 4).
 
 #include <span>
 

@@ -21,10 +21,10 @@ enum class ModelInit { normal, zero };
 struct EncodedBatch {
   Eigen::Ref<const RowMatrix> features;       // B x 2D, states s
   Eigen::Ref<const RowMatrix> next_features;  // B x 2D, next states s'
-  std::span<const int> actions;        // B
-  std::span<const float> rewards;      // B
-  std::span<const std::uint8_t> terminated;  // B: 1 where s' is terminal (no bootstrap)
-  const RowMatrix* masks = nullptr;    // B x k bootstrap masks in {0, 1}; nullptr = all ones
+  std::span<const int> actions;               // B
+  std::span<const float> rewards;             // B
+  std::span<const std::uint8_t> terminated;   // B: 1 where s' is terminal (no bootstrap)
+  const RowMatrix* masks = nullptr;           // B x k bootstrap masks in {0, 1}; nullptr = all ones
 };
 
 class StackedEnsemble {

@@ -51,7 +51,7 @@ class ReplayBuffer {
   std::vector<int> actions_;
   std::vector<float> rewards_;
   std::vector<std::uint8_t> terminated_;
-  std::vector<std::uint8_t> masks_;  // capacity x k
+  std::vector<std::uint8_t> masks_;   // capacity x k
   mutable std::vector<int> sampled_;  // scratch of sample()
 };
 
