@@ -5,8 +5,10 @@ add_subdirectory(hdc)
 add_subdirectory(replay)
 add_subdirectory(agents)
 add_subdirectory(run)
+add_subdirectory(experiment)
 add_subdirectory(cli)
 
 add_library(hdrl_all INTERFACE)
-target_link_libraries(hdrl_all INTERFACE hdrl_core hdrl_envs hdrl_hdc hdrl_replay hdrl_agents hdrl_run)
+target_link_libraries(hdrl_all INTERFACE hdrl_core hdrl_envs hdrl_hdc hdrl_replay hdrl_agents hdrl_run
+  hdrl_experiment)
 add_library(hdrl::hdrl ALIAS hdrl_all)

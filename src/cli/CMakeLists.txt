@@ -5,8 +5,25 @@ add_executable(hdrl
   train_command.cpp
   rollout_command.cpp
   envs_command.cpp
-  eval_command.cpp)
+  eval_command.cpp
+  experiment_command.cpp
+  child_processes.cpp)
 target_link_libraries(hdrl PRIVATE hdrl::hdrl CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   hdrl_warnings hdrl_arch)
 # build/<preset>/bin/hdrl: the one path the README and the scripts use.
 set_target_properties(hdrl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# `hdrl experiment` finds its experiment files and plot script in this source tree, and plots
+# with a python3 that has matplotlib: Debian's (python3-matplotlib) when another python3 comes
+# first on PATH without it. HDRL_PYTHON in the environment overrides it at run time.
+set(HDRL_PYTHON "python3" CACHE STRING "python3 with matplotlib, for hdrl experiment's plots")
+foreach(candidate /usr/bin/python3 python3)
+  execute_process(COMMAND ${candidate} -c "import matplotlib" RESULT_VARIABLE no_matplotlib
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(no_matplotlib EQUAL 0)
+    set(HDRL_PYTHON ${candidate} CACHE STRING "" FORCE)
+    break()
+  endif()
+endforeach()
+target_compile_definitions(hdrl PRIVATE HDRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                        HDRL_PYTHON="${HDRL_PYTHON}")

@@ -10,5 +10,6 @@ void add_train_command(CLI::App& app);
 void add_rollout_command(CLI::App& app);
 void add_envs_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
 
 }  // namespace hdrl::cli

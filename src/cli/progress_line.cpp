@@ -18,6 +18,13 @@ void ProgressLine::show(const std::string& text, bool force) {
   std::fflush(stdout);
 }
 
+void ProgressLine::print(const std::string& line) {
+  if (enabled_ && shown_) std::printf("\r\033[K");
+  std::printf("%s\n", line.c_str());
+  std::fflush(stdout);
+  shown_ = false;
+}
+
 void ProgressLine::finish() {
   if (enabled_ && shown_) std::printf("\n");
   shown_ = false;

@@ -13,6 +13,9 @@ class ProgressLine {
   ProgressLine();  // enabled when stdout is a terminal
   void show(const std::string& text, bool force = false);
   void finish();  // leaves the last line standing and moves to the next
+  // A line that stays, printed above the live one, on a terminal or not; the live line is
+  // redrawn by the next show().
+  void print(const std::string& line);
 
  private:
   bool enabled_;

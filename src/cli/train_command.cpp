@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -34,6 +35,8 @@ struct TrainArgs {
   std::string config_file;
   std::vector<std::string> sets;
   std::vector<std::string> env_opts;
+  std::optional<double> solve_return;
+  long long solve_count = 0;
   bool overwrite = false;
 };
 
@@ -48,17 +51,31 @@ Config build_config(const TrainArgs& args) {
   return config;
 }
 
-RunLimits build_limits(const TrainArgs& args) {
+// The solve rule (the paper's chain protocol: the run ends once `count` episodes have returned
+// at least `return`); `solved_episode` is set to the episode that completed it.
+RunLimits build_limits(const TrainArgs& args, std::optional<long long>& solved_episode) {
   for (const auto& [name, value] :
        {std::pair{"--episodes", args.episodes}, {"--steps", args.steps}}) {
     if (value && *value <= 0) throw Error(fmt::format("{} must be positive, got {}", name, *value));
   }
-  return {.episodes = args.episodes, .steps = args.steps};
+  RunLimits limits{.episodes = args.episodes, .steps = args.steps};
+  if (!args.solve_return) return limits;
+  if (!std::isfinite(*args.solve_return)) throw Error("--solve-return must be a finite number");
+  if (args.solve_count <= 0) {
+    throw Error(fmt::format("--solve-count must be positive, got {}", args.solve_count));
+  }
+  limits.stop_when = [&solved_episode, target = *args.solve_return, needed = args.solve_count,
+                      reached = 0LL](const EpisodeRecord& episode) mutable {
+    if (episode.episode_return >= target && ++reached == needed) solved_episode = episode.episode;
+    return solved_episode.has_value();
+  };
+  return limits;
 }
 
 void run(const TrainArgs& args) {
   const EnvOptions env_options = parse_env_options(args.env_opts);
-  const RunLimits limits = build_limits(args);
+  std::optional<long long> solved_episode;
+  const RunLimits limits = build_limits(args, solved_episode);
   std::unique_ptr<Env> env = make_env(args.env, env_options);
   const Config config = build_config(args);
   const auto observation_size = static_cast<int>(env->observation_space().size());
@@ -83,6 +100,11 @@ void run(const TrainArgs& args) {
   nlohmann::json summary = run_summary("algo", args.algo, args.env, env_options, args.seed, totals);
   summary["mean_return_last20"] =
       average.empty() ? nlohmann::json(nullptr) : nlohmann::json(average.mean());
+  if (args.solve_return) {
+    summary["solve_rule"] = {{"return", *args.solve_return}, {"count", args.solve_count}};
+    summary["solved_episode"] =
+        solved_episode ? nlohmann::json(*solved_episode) : nlohmann::json(nullptr);
+  }
   summary["config"] = to_json(config);
   recorder.write_summary(summary);
   std::cout << fmt::format(
@@ -113,6 +135,12 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--config", args->config_file, "TOML file of config keys");
   cmd->add_option("--set", args->sets, "Override one config key: key=value (repeatable)");
   cmd->add_option("--env-opt", args->env_opts, "Environment option: key=value (repeatable)");
+  auto* solve_return = cmd->add_option(
+      "--solve-return", args->solve_return,
+      "Solve rule: stop once --solve-count episodes have returned at least this much");
+  cmd->add_option("--solve-count", args->solve_count, "Solve rule: episodes needed")
+      ->needs(solve_return);
+  solve_return->needs(cmd->get_option("--solve-count"));
   cmd->add_flag("--overwrite", args->overwrite, "Replace a run already in --out");
   cmd->footer("Config keys (TOML files and --set use the same names):\n" + describe_keys());
   cmd->callback([args] {

@@ -1,0 +1,70 @@
+#pragma once
+
+// An experiment (one table or figure of the paper) as a grid of independent training trials:
+// variants x algorithms x environments x seeds, read from experiments/NAME.toml. Each trial is
+// one `hdrl train` run; the spec knows nothing of how trials are run or aggregated.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hdrl {
+
+// A named set of config overrides (--set key=value), optionally for some algorithms only.
+struct Variant {
+  std::string name;
+  std::vector<std::string> sets{};
+  std::vector<std::string> algos{};  // empty: every algorithm of the experiment
+  std::optional<double> value{};   // the swept quantity's value, for plots against it
+};
+
+// The paper's chain protocol: a run ends once `count` episodes returned at least `min_return`.
+struct SolveRule {
+  double min_return = 0.0;
+  long long count = 0;
+};
+
+struct Trial {
+  std::string variant;
+  std::string algo;
+  std::string env;
+  std::uint64_t seed = 0;
+  std::vector<std::string> sets{};
+  std::optional<long long> episodes;
+  std::optional<long long> steps;
+  std::optional<SolveRule> solve;
+
+  // trials/VARIANT/ALGO/ENV/seed-S below the experiment's output directory.
+  std::filesystem::path directory() const;
+  // The `hdrl train` arguments that run it, without --out.
+  std::vector<std::string> train_arguments() const;
+};
+
+struct ExperimentSpec {
+  std::string name;
+  std::string description;
+  std::vector<std::string> algos;
+  std::vector<std::string> envs;
+  std::optional<long long> episodes;
+  std::optional<long long> steps;
+  int seeds = 5;
+  std::optional<int> jobs;  // the experiment's own default parallelism (timing runs)
+  std::optional<SolveRule> solve;
+  std::vector<Variant> variants;  // never empty: a spec without variants gets "default"
+  std::string baseline;           // variant that speed-ups are taken against ("" = none)
+  std::string variable;           // what Variant::value is, for axis labels ("" = none)
+  std::vector<std::string> plots;
+
+  std::vector<Trial> trials() const;
+};
+
+// Reads DIRECTORY/NAME.toml; with quick, its [quick] table overrides the sizes. Throws
+// hdrl::Error naming the file, line and key for anything malformed, unknown or out of range.
+ExperimentSpec load_experiment(const std::filesystem::path& directory, const std::string& name,
+                               bool quick);
+// The names of DIRECTORY/*.toml, sorted.
+std::vector<std::string> experiment_names(const std::filesystem::path& directory);
+
+}  // namespace hdrl

@@ -1,0 +1,90 @@
+#include "child_processes.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <map>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "hdrl/error.hpp"
+
+extern char** environ;
+
+namespace hdrl::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+pid_t spawn(const ChildCommand& command) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, command.log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::vector<std::string> owned{command.program.string()};
+  owned.insert(owned.end(), command.arguments.begin(), command.arguments.end());
+  std::vector<char*> argv;
+  for (auto& argument : owned) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int error = posix_spawn(&pid, owned.front().c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) {
+    throw Error(fmt::format("cannot start '{}': {}", owned.front(), std::strerror(error)));
+  }
+  return pid;
+}
+
+int exit_code_of(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return 1;
+}
+
+}  // namespace
+
+void run_children(const std::vector<ChildCommand>& commands, int jobs, const ChildEvents& events) {
+  if (jobs < 1) throw Error(fmt::format("--jobs must be positive, got {}", jobs));
+  struct Running {
+    std::size_t index;
+    Clock::time_point start;
+  };
+  std::map<pid_t, Running> running;
+  std::size_t next = 0;
+  while (next < commands.size() || !running.empty()) {
+    while (next < commands.size() && static_cast<int>(running.size()) < jobs) {
+      running[spawn(commands[next])] = {next, Clock::now()};
+      if (events.started) events.started(next);
+      ++next;
+    }
+    int status = 0;
+    // Without a display to refresh, block until a child ends; with one, look four times a second.
+    const pid_t pid = waitpid(-1, &status, events.tick ? WNOHANG : 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      throw Error(fmt::format("waiting for trials failed: {}", std::strerror(errno)));
+    }
+    if (pid == 0) {
+      events.tick();
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+      continue;
+    }
+    const auto found = running.find(pid);
+    if (found == running.end()) continue;
+    const Running done = found->second;
+    running.erase(found);
+    if (events.finished) {
+      events.finished(done.index, exit_code_of(status),
+                      std::chrono::duration<double>(Clock::now() - done.start).count());
+    }
+  }
+}
+
+}  // namespace hdrl::cli

@@ -1,0 +1,280 @@
+#include "hdrl/experiment/experiment_spec.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <set>
+
+#include "hdrl/config.hpp"
+#include "hdrl/envs/registry.hpp"
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The plots scripts/plot_experiment.py knows how to draw.
+const std::vector<std::string_view> kPlotKinds{
+    "return_vs_episode", "return_vs_time", "final_return", "final_vs_value",
+    "step_time",         "solved_vs_length", "chain_cost"};
+
+// Names become directory names: keep them to one path component of plain characters.
+bool is_plain_name(std::string_view name) {
+  return !name.empty() && name != "." && name != ".." &&
+         std::all_of(name.begin(), name.end(), [](char c) {
+           return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
+                  c == '.' || c == '=';
+         });
+}
+
+class TableReader {
+ public:
+  TableReader(const toml::table& table, std::string file) : table_(table), file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const toml::node* node, std::string_view message) const {
+    const auto line = node ? node->source().begin.line : table_.source().begin.line;
+    throw Error(fmt::format("{}:{}: {}", file_, line, message));
+  }
+
+  void allow_only(std::initializer_list<std::string_view> keys) const {
+    for (const auto& [key, node] : table_) {
+      if (std::find(keys.begin(), keys.end(), key.str()) == keys.end()) {
+        fail(&node, fmt::format("unknown key '{}' (keys: {})", key.str(), fmt::join(keys, ", ")));
+      }
+    }
+  }
+
+  std::optional<std::string> text(std::string_view key) const {
+    const toml::node* node = table_.get(key);
+    if (!node) return std::nullopt;
+    if (!node->is_string()) fail(node, fmt::format("'{}' must be a string", key));
+    return node->as_string()->get();
+  }
+
+  std::optional<long long> positive(std::string_view key) const {
+    const toml::node* node = table_.get(key);
+    if (!node) return std::nullopt;
+    if (!node->is_integer() || node->as_integer()->get() <= 0) {
+      fail(node, fmt::format("'{}' must be a positive whole number", key));
+    }
+    return node->as_integer()->get();
+  }
+
+  std::optional<double> number(std::string_view key) const {
+    const toml::node* node = table_.get(key);
+    if (!node) return std::nullopt;
+    if (auto value = node->value<double>(); value && std::isfinite(*value)) return value;
+    fail(node, fmt::format("'{}' must be a finite number", key));
+  }
+
+  std::optional<std::vector<std::string>> texts(std::string_view key) const {
+    const toml::node* node = table_.get(key);
+    if (!node) return std::nullopt;
+    const toml::array* array = node->as_array();
+    if (!array || array->empty() || !array->is_homogeneous(toml::node_type::string)) {
+      fail(node, fmt::format("'{}' must be a non-empty list of strings", key));
+    }
+    std::vector<std::string> values;
+    for (const auto& item : *array) values.push_back(item.as_string()->get());
+    return values;
+  }
+
+  const toml::table* table(std::string_view key) const {
+    const toml::node* node = table_.get(key);
+    if (node && !node->is_table()) fail(node, fmt::format("'{}' must be a table", key));
+    return node ? node->as_table() : nullptr;
+  }
+
+  const toml::array* tables(std::string_view key) const {
+    const toml::node* node = table_.get(key);
+    if (!node) return nullptr;
+    const toml::array* array = node->as_array();
+    if (!array || !array->is_homogeneous(toml::node_type::table)) {
+      fail(node, fmt::format("'{}' must be a list of tables ([[{}]])", key, key));
+    }
+    return array;
+  }
+
+  TableReader nested(const toml::table& table) const { return {table, file_}; }
+
+ private:
+  const toml::table& table_;
+  std::string file_;
+};
+
+// The keys that set a run's size; the [quick] table may override exactly these.
+void read_size(const TableReader& reader, ExperimentSpec& spec) {
+  if (auto v = reader.texts("algos")) spec.algos = *v;
+  if (auto v = reader.texts("envs")) spec.envs = *v;
+  if (auto v = reader.positive("episodes")) spec.episodes = *v, spec.steps.reset();
+  if (auto v = reader.positive("steps")) spec.steps = *v, spec.episodes.reset();
+  if (auto v = reader.positive("seeds")) spec.seeds = static_cast<int>(*v);
+}
+
+Variant read_variant(const TableReader& reader) {
+  reader.allow_only({"name", "set", "algos", "value"});
+  Variant variant;
+  variant.name = reader.text("name").value_or("");
+  if (!is_plain_name(variant.name)) {
+    reader.fail(nullptr, fmt::format("variant name '{}' must be non-empty letters, digits and "
+                                     "- _ . = only",
+                                     variant.name));
+  }
+  variant.sets = reader.texts("set").value_or(std::vector<std::string>{});
+  variant.algos = reader.texts("algos").value_or(std::vector<std::string>{});
+  variant.value = reader.number("value");
+  return variant;
+}
+
+// Everything a trial would reject, rejected before the first trial starts.
+void check(const ExperimentSpec& spec, const std::string& file) {
+  auto fail = [&](const std::string& message) {
+    throw Error(fmt::format("{}: {}", file, message));
+  };
+  if (spec.algos.empty() || spec.envs.empty()) fail("'algos' and 'envs' are required");
+  if (spec.episodes.has_value() == spec.steps.has_value()) {
+    fail("give exactly one of 'episodes' and 'steps'");
+  }
+  for (const auto& env : spec.envs) {
+    if (!is_plain_name(env)) fail(fmt::format("environment name '{}' is not a plain name", env));
+    try {
+      make_env(env, {});
+    } catch (const Error& e) {
+      fail(e.what());
+    }
+  }
+  std::set<std::string> names;
+  for (const auto& variant : spec.variants) {
+    if (!names.insert(variant.name).second) fail(fmt::format("variant '{}' twice", variant.name));
+    for (const auto& algo : variant.algos) {
+      if (std::find(spec.algos.begin(), spec.algos.end(), algo) == spec.algos.end()) {
+        fail(fmt::format("variant '{}' names algorithm '{}', which is not in 'algos'",
+                         variant.name, algo));
+      }
+    }
+  }
+  for (const auto& trial : spec.trials()) {
+    if (trial.seed != 0) continue;  // one check per configuration
+    try {
+      Config config = preset_for(trial.algo);
+      for (const auto& assignment : trial.sets) apply_assignment(config, assignment);
+      validate(config);
+    } catch (const Error& e) {
+      fail(fmt::format("variant '{}', {}: {}", trial.variant, trial.algo, e.what()));
+    }
+  }
+  if (!spec.baseline.empty() && !names.contains(spec.baseline)) {
+    fail(fmt::format("baseline '{}' is not one of the variants", spec.baseline));
+  }
+  for (const auto& plot : spec.plots) {
+    if (std::find(kPlotKinds.begin(), kPlotKinds.end(), plot) == kPlotKinds.end()) {
+      fail(fmt::format("unknown plot '{}' (plots: {})", plot, fmt::join(kPlotKinds, ", ")));
+    }
+  }
+}
+
+}  // namespace
+
+fs::path Trial::directory() const {
+  return fs::path("trials") / variant / algo / env / fmt::format("seed-{}", seed);
+}
+
+std::vector<std::string> Trial::train_arguments() const {
+  std::vector<std::string> args{"train", "--algo", algo, "--env", env, "--seed",
+                                std::to_string(seed)};
+  if (episodes) args.insert(args.end(), {"--episodes", std::to_string(*episodes)});
+  if (steps) args.insert(args.end(), {"--steps", std::to_string(*steps)});
+  for (const auto& assignment : sets) args.insert(args.end(), {"--set", assignment});
+  if (solve) {
+    args.insert(args.end(), {"--solve-return", fmt::format("{}", solve->min_return),
+                             "--solve-count", std::to_string(solve->count)});
+  }
+  return args;
+}
+
+std::vector<Trial> ExperimentSpec::trials() const {
+  std::vector<Trial> all;
+  for (const auto& variant : variants) {
+    for (const auto& algo : algos) {
+      if (!variant.algos.empty() &&
+          std::find(variant.algos.begin(), variant.algos.end(), algo) == variant.algos.end()) {
+        continue;
+      }
+      for (const auto& env : envs) {
+        for (int seed = 0; seed < seeds; ++seed) {
+          all.push_back({.variant = variant.name,
+                         .algo = algo,
+                         .env = env,
+                         .seed = static_cast<std::uint64_t>(seed),
+                         .sets = variant.sets,
+                         .episodes = episodes,
+                         .steps = steps,
+                         .solve = solve});
+        }
+      }
+    }
+  }
+  return all;
+}
+
+ExperimentSpec load_experiment(const fs::path& directory, const std::string& name, bool quick) {
+  const fs::path path = directory / (name + ".toml");
+  if (!is_plain_name(name) || !fs::is_regular_file(path)) {
+    const auto known = experiment_names(directory);
+    throw Error(fmt::format("no experiment '{}' (experiments: {})", name,
+                            known.empty() ? "none found" : fmt::format("{}", fmt::join(known, ", "))));
+  }
+  toml::table table;
+  try {
+    table = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw Error(fmt::format("{}:{}: malformed TOML: {}", path.string(),
+                            e.source().begin.line, e.description()));
+  }
+  const TableReader reader(table, path.string());
+  reader.allow_only({"description", "algos", "envs", "episodes", "steps", "seeds", "jobs",
+                     "solve", "variants", "baseline", "variable", "plots", "quick"});
+  ExperimentSpec spec;
+  spec.name = name;
+  spec.description = reader.text("description").value_or("");
+  read_size(reader, spec);
+  if (auto jobs = reader.positive("jobs")) spec.jobs = static_cast<int>(*jobs);
+  if (const toml::table* solve = reader.table("solve")) {
+    const TableReader solve_reader = reader.nested(*solve);
+    solve_reader.allow_only({"return", "count"});
+    const auto min_return = solve_reader.number("return");
+    const auto count = solve_reader.positive("count");
+    if (!min_return || !count) solve_reader.fail(nullptr, "'solve' needs 'return' and 'count'");
+    spec.solve = SolveRule{*min_return, *count};
+  }
+  if (const toml::array* variants = reader.tables("variants")) {
+    for (const auto& node : *variants) {
+      spec.variants.push_back(read_variant(reader.nested(*node.as_table())));
+    }
+  }
+  if (spec.variants.empty()) spec.variants.push_back({.name = "default"});
+  spec.baseline = reader.text("baseline").value_or("");
+  spec.variable = reader.text("variable").value_or("");
+  spec.plots = reader.texts("plots").value_or(std::vector<std::string>{});
+  if (const toml::table* quick_table = reader.table("quick"); quick && quick_table) {
+    const TableReader quick_reader = reader.nested(*quick_table);
+    quick_reader.allow_only({"algos", "envs", "episodes", "steps", "seeds"});
+    read_size(quick_reader, spec);
+  }
+  check(spec, path.string());
+  return spec;
+}
+
+std::vector<std::string> experiment_names(const fs::path& directory) {
+  std::vector<std::string> names;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(directory, error)) {
+    if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace hdrl
