@@ -1,0 +1,230 @@
+#!/usr/bin/env python3
+"""Draws an experiment's plots from DIR/aggregate.json and DIR/curves.csv (hdrl experiment
+writes both, then runs this). One PNG per name in the experiment's "plots" list, in the paper's
+style: the 20-episode moving average, its mean over seeds as a line, one standard deviation
+either side shaded.
+
+usage: plot_experiment.py DIR
+"""
+
+import csv
+import json
+import math
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+DQN = {"ddqn", "tdqn", "bdqn"}
+
+
+def label(group, experiment):
+    """The algorithm's name, and the variant's when the experiment has more than one."""
+    algo = group["algo"].upper()
+    if group["variant"] == "default":
+        return algo
+    algos = {g["algo"] for g in experiment["groups"]}
+    return group["variant"] if len(algos) == 1 else f"{algo} {group['variant']}"
+
+
+def style(group):
+    """DQN baselines dashed, HDC agents solid: the paper's two families at a glance."""
+    return "--" if group["algo"] in DQN else "-"
+
+
+def read_curves(directory):
+    curves = defaultdict(lambda: defaultdict(list))
+    with open(directory / "curves.csv", newline="") as f:
+        for row in csv.DictReader(f):
+            key = (row["variant"], row["algo"], row["env"])
+            for column in ("episode", "mean", "sd", "wall_seconds_mean"):
+                text = row[column]
+                curves[key][column].append(float(text) if text else 0.0)
+    return curves
+
+
+def envs_of(experiment):
+    return list(dict.fromkeys(g["env"] for g in experiment["groups"]))
+
+
+def figure_per_env(experiment, height=4.0):
+    envs = envs_of(experiment)
+    fig, axes = plt.subplots(1, len(envs), figsize=(5.5 * len(envs), height), squeeze=False)
+    return envs, fig, axes[0]
+
+
+def plot_curves(experiment, curves, x_column, x_label, path):
+    envs, fig, axes = figure_per_env(experiment)
+    for env, ax in zip(envs, axes):
+        for group in (g for g in experiment["groups"] if g["env"] == env):
+            curve = curves[(group["variant"], group["algo"], env)]
+            x = curve[x_column]
+            mean, sd = curve["mean"], curve["sd"]
+            (line,) = ax.plot(x, mean, style(group), label=label(group, experiment), lw=1.5)
+            ax.fill_between(x, [m - s for m, s in zip(mean, sd)],
+                            [m + s for m, s in zip(mean, sd)], color=line.get_color(), alpha=0.15)
+        ax.set_title(env)
+        ax.set_xlabel(x_label)
+        ax.set_ylabel("return (20-episode moving average)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    save(fig, experiment, path)
+
+
+def metric(group, name):
+    return group["metrics"].get(name)
+
+
+def error_bar(spread):
+    """Half-widths of the 95% interval, or none for a single seed."""
+    low, high = spread["ci95"]
+    if low is None:
+        return None
+    return [[spread["mean"] - low], [high - spread["mean"]]]
+
+
+def plot_final_return(experiment, path):
+    envs, fig, axes = figure_per_env(experiment)
+    for env, ax in zip(envs, axes):
+        groups = [g for g in experiment["groups"] if g["env"] == env]
+        for i, group in enumerate(groups):
+            spread = metric(group, "final_return")
+            ax.bar(i, spread["mean"], yerr=error_bar(spread), capsize=4,
+                   hatch="//" if group["algo"] in DQN else None, alpha=0.8)
+        ax.set_xticks(range(len(groups)), [label(g, experiment) for g in groups], rotation=30)
+        ax.set_title(env)
+        ax.set_ylabel("return at the last episode (mean, 95% interval)")
+        ax.grid(alpha=0.3, axis="y")
+    save(fig, experiment, path)
+
+
+def plot_final_vs_value(experiment, path):
+    envs, fig, axes = figure_per_env(experiment)
+    for env, ax in zip(envs, axes):
+        by_algo = defaultdict(list)
+        for group in (g for g in experiment["groups"] if g["env"] == env):
+            by_algo[group["algo"]].append(group)
+        for algo, groups in by_algo.items():
+            groups.sort(key=lambda g: g["value"])
+            x = [g["value"] for g in groups]
+            spreads = [metric(g, "final_return") for g in groups]
+            mean = [s["mean"] for s in spreads]
+            (line,) = ax.plot(x, mean, "o-", label=algo.upper())
+            if spreads[0]["ci95"][0] is not None:
+                ax.fill_between(x, [s["ci95"][0] for s in spreads], [s["ci95"][1] for s in spreads],
+                                color=line.get_color(), alpha=0.15)
+        if min(x) >= 0 and max(x) > 50 * max(min(v for v in x if v > 0), 1e-9):
+            ax.set_xscale("symlog", linthresh=1)
+        ax.set_title(env)
+        ax.set_xlabel(experiment["variable"] or "value")
+        ax.set_ylabel("return at the last episode (mean, 95% interval)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    save(fig, experiment, path)
+
+
+def plot_step_time(experiment, path):
+    groups = experiment["groups"]
+    fig, ax = plt.subplots(figsize=(7, 0.5 * len(groups) + 1.5))
+    medians = [metric(g, "us_per_step")["median"] for g in groups]
+    ax.barh(range(len(groups)), medians, alpha=0.8)
+    for i, group in enumerate(groups):
+        speedup = metric(group, "speedup")
+        if speedup:
+            ax.text(medians[i], i, f"  {speedup['median']:.2f}x", va="center", fontsize=8)
+    ax.set_yticks(range(len(groups)), [label(g, experiment) for g in groups])
+    ax.invert_yaxis()
+    ax.set_xlabel("training time per environment step, µs (median over seeds)")
+    ax.grid(alpha=0.3, axis="x")
+    save(fig, experiment, path)
+
+
+def chain_length(group):
+    return int(group["env"].split("-")[1])
+
+
+def by_algo_over_length(experiment):
+    lines = defaultdict(list)
+    for group in experiment["groups"]:
+        lines[group["algo"]].append(group)
+    for groups in lines.values():
+        groups.sort(key=chain_length)
+    return lines
+
+
+def plot_solved_vs_length(experiment, path):
+    fig, (solved_ax, episode_ax) = plt.subplots(1, 2, figsize=(11, 4))
+    for algo, groups in by_algo_over_length(experiment).items():
+        lengths = [chain_length(g) for g in groups]
+        kind = "--" if algo in DQN else "-"
+        solved_ax.plot(lengths, [100 * metric(g, "solved")["mean"] for g in groups], "o" + kind,
+                       label=algo.upper())
+        points = [(chain_length(g), metric(g, "solved_episode")["mean"]) for g in groups
+                  if metric(g, "solved_episode")]
+        if points:
+            episode_ax.plot(*zip(*points), "o" + kind, label=algo.upper())
+    solved_ax.set_ylabel("seeds solved (%)")
+    episode_ax.set_ylabel("episode of the 50th optimal episode (solved seeds)")
+    for ax in (solved_ax, episode_ax):
+        ax.set_xlabel("chain length N")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    save(fig, experiment, path)
+
+
+def plot_chain_cost(experiment, path):
+    fig, (reward_ax, time_ax) = plt.subplots(1, 2, figsize=(11, 4))
+    for algo, groups in by_algo_over_length(experiment).items():
+        lengths = [chain_length(g) for g in groups]
+        kind = "o--" if algo in DQN else "o-"
+        reward_ax.plot(lengths, [metric(g, "cumulative_return")["mean"] for g in groups], kind,
+                       label=algo.upper())
+        time_ax.plot(lengths, [1e3 * metric(g, "seconds_per_episode")["mean"] for g in groups],
+                     kind, label=algo.upper())
+    reward_ax.set_ylabel("cumulative reward until the run ended")
+    time_ax.set_ylabel("time per episode, ms")
+    time_ax.set_yscale("log")
+    for ax in (reward_ax, time_ax):
+        ax.set_xlabel("chain length N")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    save(fig, experiment, path)
+
+
+def save(fig, experiment, path):
+    seeds = sorted({s for g in experiment["groups"] for s in g["seeds"]})
+    fig.suptitle(f"{experiment['experiment']}{' (quick)' if experiment['quick'] else ''}: "
+                 f"seeds {seeds[0]}-{seeds[-1]}", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    directory = Path(sys.argv[1])
+    experiment = json.loads((directory / "aggregate.json").read_text())
+    curves = read_curves(directory) if {"return_vs_episode", "return_vs_time"} & set(
+        experiment["plots"]) else None
+    drawers = {
+        "return_vs_episode": lambda p: plot_curves(experiment, curves, "episode", "episode", p),
+        "return_vs_time": lambda p: plot_curves(experiment, curves, "wall_seconds_mean",
+                                                "wall time, s (mean over seeds)", p),
+        "final_return": lambda p: plot_final_return(experiment, p),
+        "final_vs_value": lambda p: plot_final_vs_value(experiment, p),
+        "step_time": lambda p: plot_step_time(experiment, p),
+        "solved_vs_length": lambda p: plot_solved_vs_length(experiment, p),
+        "chain_cost": lambda p: plot_chain_cost(experiment, p),
+    }
+    for name in experiment["plots"]:
+        drawers[name](directory / f"{name}.png")
+        print(f"wrote {directory / name}.png")
+
+
+if __name__ == "__main__":
+    main()

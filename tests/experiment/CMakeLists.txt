@@ -1,0 +1,3 @@
+hdrl_test(statistics_test statistics_test.cpp)
+hdrl_test(experiment_spec_test experiment_spec_test.cpp)
+hdrl_test(experiment_command_test experiment_command_test.cpp)

@@ -1,0 +1,190 @@
+// hdrl experiment at its --quick size: every experiment's outputs have the shape and contents
+// the plots and docs rely on; reruns resume; a directory of other settings is refused.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "../support/command.hpp"
+#include "hdrl/experiment/experiment_spec.hpp"
+
+namespace hdrl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::run_hdrl;
+
+const fs::path kExperiments = fs::path(HDRL_SOURCE_DIR) / "experiments";
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// The returns column of an episodes.csv: what a deterministic rerun must reproduce.
+std::vector<std::string> returns_of(const fs::path& episodes) {
+  std::vector<std::string> returns;
+  for (const auto& line : lines_of(read(episodes))) {
+    returns.push_back(line.substr(0, line.rfind(',')));  // all but the wall time
+  }
+  return returns;
+}
+
+class ExperimentDirectory : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(name.begin(), name.end(), '/', '-');
+    out_ = fs::temp_directory_path() / ("hdrl-experiment-" + std::to_string(getpid()) + "-" + name);
+    fs::remove_all(out_);
+  }
+  void TearDown() override { fs::remove_all(out_); }
+
+  testing::CommandResult experiment(const std::string& arguments) {
+    return run_hdrl("experiment " + arguments + " --out '" + out_.string() + "'");
+  }
+
+  fs::path out_;
+};
+
+class QuickExperiment : public ExperimentDirectory,
+                        public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(QuickExperiment, WritesEveryTrialTheAggregateAndThePlots) {
+  const ExperimentSpec spec = load_experiment(kExperiments, GetParam(), true);
+  const auto result = experiment(GetParam() + " --quick --jobs 2");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+
+  std::set<std::tuple<std::string, std::string, std::string>> groups;
+  for (const Trial& trial : spec.trials()) {
+    const fs::path directory = out_ / trial.directory();
+    const auto episodes = lines_of(read(directory / "episodes.csv"));
+    ASSERT_GE(episodes.size(), 2U) << directory;
+    EXPECT_EQ(episodes.front(), "episode,return,length,total_steps,wall_seconds");
+    const auto summary = nlohmann::json::parse(read(directory / "summary.json"));
+    EXPECT_EQ(summary["algo"], trial.algo);
+    EXPECT_EQ(summary["env"], trial.env);
+    EXPECT_EQ(summary["seed"], trial.seed);
+    EXPECT_EQ(summary["episodes"], episodes.size() - 1);
+    groups.insert({trial.variant, trial.algo, trial.env});
+  }
+  // Progress: one line per trial when the output is not a terminal, nothing more.
+  EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '['),
+            static_cast<long>(spec.trials().size()))
+      << result.output;
+
+  const auto aggregate = nlohmann::json::parse(read(out_ / "aggregate.json"));
+  EXPECT_EQ(aggregate["experiment"], GetParam());
+  EXPECT_TRUE(aggregate["quick"].get<bool>());
+  ASSERT_EQ(aggregate["groups"].size(), groups.size());
+  std::size_t metric_rows = 0;
+  for (const auto& group : aggregate["groups"]) {
+    EXPECT_TRUE(groups.contains({group["variant"], group["algo"], group["env"]}));
+    EXPECT_EQ(group["trials"], spec.seeds);
+    const auto& metrics = group["metrics"];
+    for (const char* name : {"final_return", "wall_seconds", "us_per_step", "episodes"}) {
+      ASSERT_TRUE(metrics.contains(name)) << name;
+      EXPECT_EQ(metrics[name]["n"], spec.seeds) << name;
+      EXPECT_EQ(metrics[name]["values"].size(), spec.seeds) << name;
+    }
+    EXPECT_GT(metrics["us_per_step"]["median"].get<double>(), 0.0);
+    if (spec.solve) {  // the chain: whether each run solved it
+      for (const auto& solved : metrics["solved"]["values"]) {
+        EXPECT_TRUE(solved == 0.0 || solved == 1.0);
+      }
+    }
+    if (!spec.variable.empty()) {
+      EXPECT_TRUE(group["value"].is_number());
+    }
+    if (!spec.baseline.empty()) {  // speed-ups against the same seed's baseline run
+      EXPECT_EQ(metrics["speedup"]["n"], spec.seeds);
+      if (group["variant"] == spec.baseline) {
+        EXPECT_EQ(metrics["speedup"]["mean"], 1.0);
+      }
+    }
+    metric_rows += metrics.size();
+  }
+  const auto csv = lines_of(read(out_ / "aggregate.csv"));
+  EXPECT_EQ(csv.front(), "variant,value,algo,env,metric,n,mean,sd,ci95_low,ci95_high,median");
+  EXPECT_EQ(csv.size(), 1 + metric_rows);
+  EXPECT_EQ(lines_of(read(out_ / "curves.csv")).front(),
+            "variant,algo,env,episode,n,mean,sd,ci95_low,ci95_high,wall_seconds_mean");
+  for (const auto& plot : spec.plots) {
+    EXPECT_EQ(read(out_ / (plot + ".png")).substr(1, 3), "PNG") << plot;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryExperiment, QuickExperiment,
+                         ::testing::ValuesIn(experiment_names(kExperiments)));
+
+TEST_F(ExperimentDirectory, RerunSkipsFinishedTrialsAndRedoesAnUnfinishedOneIdentically) {
+  ASSERT_EQ(experiment("fig8a --quick --no-plot").exit_code, 0);
+  const fs::path trial = out_ / "trials/p=0.5/bqhd/CartPole-long/seed-1";
+  const auto before = returns_of(trial / "episodes.csv");
+
+  const auto again = experiment("fig8a --quick --no-plot");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_THAT(again.output, HasSubstr("8 trials (8 finished before)"));
+  EXPECT_THAT(again.output, ::testing::Not(HasSubstr("[1/")));
+
+  fs::remove(trial / "summary.json");  // as if killed before it finished
+  const auto resumed = experiment("fig8a --quick --no-plot");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_THAT(resumed.output, HasSubstr("8 trials (7 finished before)"));
+  EXPECT_THAT(resumed.output, HasSubstr("[8/8] p=0.5 bqhd CartPole-long seed 1 done"));
+  EXPECT_EQ(returns_of(trial / "episodes.csv"), before);
+}
+
+TEST_F(ExperimentDirectory, MoreSeedsLaterAddsTrialsAndKeepsTheFinishedOnes) {
+  ASSERT_EQ(experiment("fig8a --quick --seeds 1 --no-plot").exit_code, 0);
+  const auto more = experiment("fig8a --quick --seeds 2 --no-plot");
+  ASSERT_EQ(more.exit_code, 0) << more.output;
+  EXPECT_THAT(more.output, HasSubstr("8 trials (4 finished before)"));
+}
+
+TEST_F(ExperimentDirectory, RefusesADirectoryHoldingTheSameTrialsRunWithOtherSettings) {
+  ASSERT_EQ(experiment("fig8a --quick --seeds 1 --no-plot").exit_code, 0);
+  const fs::path summary = out_ / "trials/p=1/bqhd/CartPole-long/seed-0/summary.json";
+  const std::string kept = read(summary);
+  const auto full = experiment("fig8a --seeds 1 --no-plot");
+  EXPECT_EQ(full.exit_code, 1);
+  EXPECT_THAT(full.output, HasSubstr("holds a finished trial run with other settings"));
+  EXPECT_EQ(read(summary), kept);
+}
+
+TEST_F(ExperimentDirectory, RejectsNonPositiveSeedsAndJobs) {
+  const auto seeds = experiment("fig8a --quick --seeds 0");
+  EXPECT_EQ(seeds.exit_code, 1);
+  EXPECT_THAT(seeds.output, HasSubstr("--seeds must be positive"));
+  const auto jobs = experiment("fig8a --quick --jobs 0");
+  EXPECT_EQ(jobs.exit_code, 1);
+  EXPECT_THAT(jobs.output, HasSubstr("--jobs must be positive"));
+  EXPECT_FALSE(fs::exists(out_ / "trials"));
+}
+
+TEST_F(ExperimentDirectory, NamesTheKnownExperimentsForAnUnknownOne) {
+  const auto result = experiment("fig99");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output, ::testing::AllOf(HasSubstr("no experiment 'fig99'"),
+                                              HasSubstr("cartpole"), HasSubstr("table2")));
+}
+
+}  // namespace
+}  // namespace hdrl

@@ -1,0 +1,174 @@
+#include "hdrl/experiment/experiment_spec.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path kExperiments = fs::path(HDRL_SOURCE_DIR) / "experiments";
+
+TEST(Experiments, EveryFileInTheRepositoryLoadsAtFullAndQuickSize) {
+  const auto names = experiment_names(kExperiments);
+  EXPECT_THAT(names, ::testing::IsSupersetOf(
+                         {"cartpole", "chain", "fig8a", "fig8b", "fig9", "table1", "table2"}));
+  for (const auto& name : names) {
+    for (const bool quick : {false, true}) {
+      SCOPED_TRACE(name + (quick ? " quick" : ""));
+      const ExperimentSpec spec = load_experiment(kExperiments, name, quick);
+      EXPECT_FALSE(spec.trials().empty());
+      EXPECT_FALSE(spec.plots.empty());
+      if (!quick) {
+        EXPECT_GE(spec.seeds, 5) << "the paper's claims need five or more seeds";
+      }
+    }
+  }
+}
+
+TEST(Experiments, CartPoleRunsAllSixAlgorithmsForFourHundredEpisodes) {
+  const ExperimentSpec spec = load_experiment(kExperiments, "cartpole", false);
+  EXPECT_EQ(spec.trials().size(), 6U * 5U);
+  EXPECT_EQ(spec.episodes, 400);
+  const ExperimentSpec quick = load_experiment(kExperiments, "cartpole", true);
+  EXPECT_EQ(quick.trials().size(), 6U * 2U);
+  EXPECT_EQ(quick.algos, spec.algos);
+}
+
+TEST(Experiments, ChainCoversTenLengthsWithThePapersStoppingRule) {
+  const ExperimentSpec spec = load_experiment(kExperiments, "chain", false);
+  EXPECT_EQ(spec.envs.size(), 10U);
+  EXPECT_EQ(spec.envs.back(), "Chain-100");
+  ASSERT_TRUE(spec.solve.has_value());
+  EXPECT_DOUBLE_EQ(spec.solve->min_return, 10.0);
+  EXPECT_EQ(spec.solve->count, 50);
+  EXPECT_EQ(spec.episodes, 2000);
+  const Trial& trial = spec.trials().front();
+  EXPECT_THAT(trial.train_arguments(),
+              ::testing::IsSupersetOf({"--solve-return", "10", "--solve-count", "50"}));
+}
+
+TEST(Trial, LivesInADirectoryPerVariantAlgorithmEnvironmentAndSeed) {
+  Trial trial;
+  trial.variant = "p=0.5";
+  trial.algo = "bqhd";
+  trial.env = "CartPole-long";
+  trial.seed = 3;
+  EXPECT_EQ(trial.directory(), fs::path("trials/p=0.5/bqhd/CartPole-long/seed-3"));
+}
+
+TEST(Trial, PassesItsVariantsOverridesToTrain) {
+  Trial trial;
+  trial.variant = "D=1000";
+  trial.algo = "bqhd";
+  trial.env = "CartPole-long";
+  trial.seed = 1;
+  trial.sets = {"dim=1000"};
+  trial.episodes = 200;
+  EXPECT_EQ(trial.train_arguments(),
+            (std::vector<std::string>{"train", "--algo", "bqhd", "--env", "CartPole-long",
+                                      "--seed", "1", "--episodes", "200", "--set", "dim=1000"}));
+}
+
+class BadExperimentFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = fs::temp_directory_path() /
+                 ("hdrl-spec-" + std::to_string(getpid()) + "-" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(directory_);
+  }
+  void TearDown() override { fs::remove_all(directory_); }
+
+  std::string error_of(const std::string& text) {
+    std::ofstream(directory_ / "bad.toml") << text;
+    try {
+      load_experiment(directory_, "bad", false);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+
+  fs::path directory_;
+};
+
+constexpr const char* kValid =
+    "algos = [\"bqhd\"]\nenvs = [\"CartPole-v1\"]\nepisodes = 5\nplots = [\"final_return\"]\n";
+
+TEST_F(BadExperimentFile, ValidFileLoads) { EXPECT_EQ(error_of(kValid), "no error"); }
+
+TEST_F(BadExperimentFile, NamesAnUnknownKeyWithItsLine) {
+  EXPECT_THAT(error_of(std::string(kValid) + "epsiodes = 3\n"),
+              ::testing::AllOf(HasSubstr("bad.toml:5"), HasSubstr("unknown key 'epsiodes'")));
+}
+
+TEST_F(BadExperimentFile, RejectsMalformedToml) {
+  EXPECT_THAT(error_of("algos = [\"bqhd\"\n"), HasSubstr("malformed TOML"));
+}
+
+TEST_F(BadExperimentFile, RejectsAnUnknownEnvironment) {
+  EXPECT_THAT(error_of("algos = [\"bqhd\"]\nenvs = [\"CartPole-v9\"]\nepisodes = 5\n"),
+              HasSubstr("CartPole-v9"));
+}
+
+TEST_F(BadExperimentFile, RejectsBothEpisodesAndStepsOrNeither) {
+  EXPECT_THAT(error_of("algos = [\"bqhd\"]\nenvs = [\"CartPole-v1\"]\n"),
+              HasSubstr("exactly one of 'episodes' and 'steps'"));
+}
+
+TEST_F(BadExperimentFile, RejectsANonPositiveSize) {
+  EXPECT_THAT(error_of("algos = [\"bqhd\"]\nenvs = [\"CartPole-v1\"]\nepisodes = 0\n"),
+              HasSubstr("'episodes' must be a positive whole number"));
+}
+
+TEST_F(BadExperimentFile, RejectsAVariantWhoseOverrideIsOutOfRange) {
+  EXPECT_THAT(error_of(std::string(kValid) +
+                       "[[variants]]\nname = \"p=2\"\nset = [\"mask_prob=2\"]\n"),
+              ::testing::AllOf(HasSubstr("variant 'p=2'"), HasSubstr("mask_prob")));
+}
+
+TEST_F(BadExperimentFile, RejectsAVariantNameThatIsNotAPlainDirectoryName) {
+  EXPECT_THAT(error_of(std::string(kValid) + "[[variants]]\nname = \"../up\"\n"),
+              HasSubstr("variant name '../up'"));
+}
+
+TEST_F(BadExperimentFile, RejectsAVariantForAnAlgorithmTheExperimentDoesNotRun) {
+  EXPECT_THAT(error_of(std::string(kValid) + "[[variants]]\nname = \"x\"\nalgos = [\"qhd\"]\n"),
+              HasSubstr("names algorithm 'qhd'"));
+}
+
+TEST_F(BadExperimentFile, RejectsAnUnknownPlot) {
+  EXPECT_THAT(error_of("algos = [\"bqhd\"]\nenvs = [\"CartPole-v1\"]\nepisodes = 5\n"
+                       "plots = [\"pie\"]\n"),
+              HasSubstr("unknown plot 'pie'"));
+}
+
+TEST_F(BadExperimentFile, RejectsABaselineThatIsNotAVariant) {
+  EXPECT_THAT(error_of(std::string(kValid) + "baseline = \"none\"\n"),
+              HasSubstr("baseline 'none'"));
+}
+
+TEST_F(BadExperimentFile, ListsTheKnownExperimentsForAnUnknownName) {
+  std::ofstream(directory_ / "known.toml") << kValid;
+  try {
+    load_experiment(directory_, "unknown", false);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::AllOf(HasSubstr("no experiment 'unknown'"),
+                                           HasSubstr("known")));
+  }
+}
+
+}  // namespace
+}  // namespace hdrl
