@@ -9,6 +9,7 @@
 
 #include "hdrl/config.hpp"
 #include "hdrl/envs/registry.hpp"
+#include "hdrl/experiment/experiment_spec.hpp"
 
 namespace hdrl {
 namespace {
@@ -32,6 +33,13 @@ TEST(Readme, ListsEveryRegisteredEnvironment) {
   const std::string text = readme();
   for (const auto& env : registered_envs()) {
     EXPECT_NE(text.find(fmt::format("`{}`", env.name)), std::string::npos) << env.name;
+  }
+}
+
+TEST(Readme, NamesEveryExperiment) {
+  const std::string text = readme();
+  for (const auto& name : experiment_names(std::string(HDRL_SOURCE_DIR) + "/experiments")) {
+    EXPECT_NE(text.find(fmt::format("`{}`", name)), std::string::npos) << name;
   }
 }
 
