@@ -8,17 +8,20 @@
 
 namespace hdrl {
 
-ReplayBuffer::ReplayBuffer(int capacity, int observation_size, int members, double mask_prob)
+ReplayBuffer::ReplayBuffer(int capacity, int observation_size, int members, double mask_prob,
+                           MaskDraw mask_draw)
     : capacity_(capacity),
       observation_size_(observation_size),
       members_(members),
       mask_prob_(mask_prob),
+      mask_draw_(mask_draw),
       states_(capacity, observation_size),
       next_states_(capacity, observation_size),
       actions_(static_cast<std::size_t>(capacity)),
       rewards_(static_cast<std::size_t>(capacity)),
       terminated_(static_cast<std::size_t>(capacity)),
-      masks_(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(members), 1) {
+      masks_(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(members), 1),
+      episode_mask_(static_cast<std::size_t>(members), 1) {
   if (capacity <= 0 || observation_size <= 0 || members <= 0) {
     throw Error(
         fmt::format("replay buffer needs positive sizes, got capacity {}, observation {}, "
@@ -27,8 +30,8 @@ ReplayBuffer::ReplayBuffer(int capacity, int observation_size, int members, doub
   }
 }
 
-void ReplayBuffer::add(std::span<const float> state, int action, double reward,
-                       std::span<const float> next_state, bool terminated, Pcg64& mask_rng) {
+int ReplayBuffer::add(std::span<const float> state, int action, double reward,
+                      std::span<const float> next_state, bool terminated, Pcg64& mask_rng) {
   if (state.size() != static_cast<std::size_t>(observation_size_) ||
       next_state.size() != static_cast<std::size_t>(observation_size_)) {
     throw Error(fmt::format("replay buffer stores observations of size {}, got {} and {}",
@@ -41,14 +44,27 @@ void ReplayBuffer::add(std::span<const float> state, int action, double reward,
   actions_[slot] = action;
   rewards_[slot] = static_cast<float>(reward);
   terminated_[slot] = terminated ? 1 : 0;
-  if (!masks_all_ones()) {
-    for (std::size_t i = 0; i < static_cast<std::size_t>(members_); ++i) {
-      masks_[slot * static_cast<std::size_t>(members_) + i] =
-          mask_rng.bernoulli(mask_prob_) ? 1 : 0;
-    }
-  }
+  if (!masks_all_ones()) draw_mask(mask_rng, slot);
   next_ = (next_ + 1) % capacity_;
   size_ = std::min(size_ + 1, capacity_);
+  return static_cast<int>(slot);
+}
+
+void ReplayBuffer::draw_mask(Pcg64& mask_rng, std::size_t slot) {
+  const auto members = static_cast<std::size_t>(members_);
+  const auto stored = masks_.begin() + static_cast<std::ptrdiff_t>(slot * members);
+  if (mask_draw_ == MaskDraw::per_transition) {
+    for (std::size_t i = 0; i < members; ++i) stored[i] = mask_rng.bernoulli(mask_prob_) ? 1 : 0;
+    return;
+  }
+  // Drawn at the first add() of an episode rather than in start_episode(), so that a buffer
+  // filled without start_episode() still has a mask, and so that no draw is wasted on an
+  // episode that stores nothing.
+  if (!episode_mask_drawn_) {
+    for (auto& bit : episode_mask_) bit = mask_rng.bernoulli(mask_prob_) ? 1 : 0;
+    episode_mask_drawn_ = true;
+  }
+  std::copy(episode_mask_.begin(), episode_mask_.end(), stored);
 }
 
 void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
@@ -65,6 +81,7 @@ void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
   std::stable_sort(sampled_.begin(), sampled_.end(), [this](int left, int right) {
     return actions_[static_cast<std::size_t>(left)] < actions_[static_cast<std::size_t>(right)];
   });
+  out.slots.assign(sampled_.begin(), sampled_.end());
   for (int b = 0; b < batch_size; ++b) {
     const int index = sampled_[static_cast<std::size_t>(b)];
     const auto slot = static_cast<std::size_t>(index);

@@ -1,8 +1,9 @@
 #pragma once
 
 // Experience replay with bootstrap masks (spec section 3). It stores raw observations, never
-// hypervectors, so memory stays small; every stored transition gets its own Bernoulli(p) mask
-// over the k sub-models, drawn once when it is stored.
+// hypervectors, so memory stays small (FeatureStore keeps hypervectors beside it when asked to).
+// By default every stored transition gets its own Bernoulli(p) mask over the k sub-models, drawn
+// once when it is stored; MaskDraw::per_episode gives all transitions of an episode one mask.
 
 #include <cstdint>
 #include <span>
@@ -13,22 +14,32 @@
 
 namespace hdrl {
 
+// When a bootstrap mask is drawn: for every stored transition (the paper's optimisation, the
+// default) or once per episode, shared by all of its transitions (the unoptimised original,
+// spec section 4).
+enum class MaskDraw { per_transition, per_episode };
+
 struct Minibatch {
   RowMatrix states;       // B x n
   RowMatrix next_states;  // B x n
   std::vector<int> actions;
   std::vector<float> rewards;
   std::vector<std::uint8_t> terminated;
-  RowMatrix masks;  // B x k in {0, 1}
+  RowMatrix masks;         // B x k in {0, 1}
+  std::vector<int> slots;  // B: where each sample is stored, as add() returned it
 };
 
 class ReplayBuffer {
  public:
-  ReplayBuffer(int capacity, int observation_size, int members, double mask_prob);
+  ReplayBuffer(int capacity, int observation_size, int members, double mask_prob,
+               MaskDraw mask_draw = MaskDraw::per_transition);
 
-  // A full buffer overwrites its oldest transition. mask_rng is used only when mask_prob < 1.
-  void add(std::span<const float> state, int action, double reward,
-           std::span<const float> next_state, bool terminated, Pcg64& mask_rng);
+  // Returns the slot the transition went to; a full buffer overwrites its oldest transition.
+  // mask_rng is used only when mask_prob < 1 (per episode: at the episode's first add()).
+  int add(std::span<const float> state, int action, double reward,
+          std::span<const float> next_state, bool terminated, Pcg64& mask_rng);
+  // The next add() starts a new episode: with MaskDraw::per_episode it draws a new mask.
+  void start_episode() { episode_mask_drawn_ = false; }
   // Uniform with replacement, the samples grouped by action (a minibatch is a multiset, and
   // grouped samples let the update run one matrix product per action).
   void sample(int batch_size, Pcg64& rng, Minibatch& out) const;
@@ -40,10 +51,13 @@ class ReplayBuffer {
   std::span<const std::uint8_t> mask(int i) const;
 
  private:
+  void draw_mask(Pcg64& mask_rng, std::size_t slot);
+
   int capacity_;
   int observation_size_;
   int members_;
   double mask_prob_;
+  MaskDraw mask_draw_;
   int next_ = 0;
   int size_ = 0;
   RowMatrix states_;
@@ -51,7 +65,9 @@ class ReplayBuffer {
   std::vector<int> actions_;
   std::vector<float> rewards_;
   std::vector<std::uint8_t> terminated_;
-  std::vector<std::uint8_t> masks_;   // capacity x k
+  std::vector<std::uint8_t> masks_;         // capacity x k
+  std::vector<std::uint8_t> episode_mask_;  // k, MaskDraw::per_episode's current mask
+  bool episode_mask_drawn_ = false;
   mutable std::vector<int> sampled_;  // scratch of sample()
 };
 
