@@ -1,0 +1,36 @@
+#pragma once
+
+// Encoded states kept beside a ReplayBuffer, slot for slot, for the pre-encoding optimisation
+// (spec section 4): slot i holds the [cos | sin] features of the s and s' stored in the buffer's
+// slot i, so that training reads hypervectors instead of re-encoding observations. The price is
+// memory: capacity x 2 states x width floats, which is why it grows only as the slots fill.
+
+#include <span>
+#include <vector>
+
+#include "hdrl/hdc/types.hpp"
+
+namespace hdrl {
+
+class FeatureStore {
+ public:
+  FeatureStore(int capacity, int width);
+
+  int width() const { return width_; }
+
+  // Slots are filled in the buffer's order: slot must be at most the number filled so far.
+  void put(int slot, const Eigen::Ref<const Eigen::RowVectorXf>& features,
+           const Eigen::Ref<const Eigen::RowVectorXf>& next_features);
+  // out: resized to 2B x width, the s features of the B slots, then their s' features.
+  void gather(std::span<const int> slots, RowMatrix& out) const;
+
+ private:
+  Eigen::Map<const Eigen::RowVectorXf> row(int slot, int which) const;
+
+  int capacity_;
+  int width_;
+  int filled_ = 0;
+  std::vector<float> values_;  // filled_ x 2 x width: s, then s', per slot
+};
+
+}  // namespace hdrl
