@@ -46,9 +46,33 @@ Vector StackedEnsemble::member_q_values(int member,
 }
 
 void StackedEnsemble::td_update(const EncodedBatch& batch, float learning_rate, float gamma) {
+  const Eigen::OuterStride<> row_stride(weights_.cols());
+  update_rows(RowsView(weights_.data(), weights_.rows(), weights_.cols(), row_stride),
+              ConstRowsView(target_weights_.data(), target_weights_.rows(), target_weights_.cols(),
+                            row_stride),
+              0, members_, batch, learning_rate, gamma);
+}
+
+void StackedEnsemble::td_update_member(int member, const EncodedBatch& batch, float learning_rate,
+                                       float gamma) {
+  if (member < 0 || member >= members_) {
+    throw Error(fmt::format("sub-model {} does not exist (k = {})", member, members_));
+  }
+  // Sub-model i's row for action a is row a*k + i: its m rows, k rows apart.
+  const Eigen::OuterStride<> member_stride(Eigen::Index{members_} * weights_.cols());
+  const Eigen::Index first = row(member, 0) * weights_.cols();
+  update_rows(RowsView(weights_.data() + first, actions_, weights_.cols(), member_stride),
+              ConstRowsView(target_weights_.data() + first, actions_, target_weights_.cols(),
+                            member_stride),
+              member, 1, batch, learning_rate, gamma);
+}
+
+void StackedEnsemble::update_rows(RowsView weights, ConstRowsView target, Eigen::Index first_member,
+                                  Eigen::Index count, const EncodedBatch& batch,
+                                  float learning_rate, float gamma) {
   const Eigen::Index batch_size = batch.features.rows();
   const float inv_dim = 1.0F / static_cast<float>(dim_);
-  const Eigen::Index k = members_;
+  const Eigen::Index k = count;
   // Runs of samples with the same action: each run needs only that action's k rows.
   auto for_each_action_run = [&](auto&& body) {
     for (Eigen::Index start = 0; start < batch_size;) {
@@ -64,9 +88,9 @@ void StackedEnsemble::td_update(const EncodedBatch& batch, float learning_rate, 
   online_q_.resize(batch_size, k);
   for_each_action_run([&](int action, Eigen::Index start, Eigen::Index length) {
     online_q_.middleRows(start, length).noalias() =
-        batch.features.middleRows(start, length) * weights_.middleRows(action * k, k).transpose();
+        batch.features.middleRows(start, length) * weights.middleRows(action * k, k).transpose();
   });
-  target_q_.noalias() = batch.next_features * target_weights_.transpose();
+  target_q_.noalias() = batch.next_features * target.transpose();
 
   coefficients_.resize(k, batch_size);
   for (Eigen::Index b = 0; b < batch_size; ++b) {
@@ -76,13 +100,13 @@ void StackedEnsemble::td_update(const EncodedBatch& batch, float learning_rate, 
       float best_next = target_q_(b, i);
       for (Eigen::Index a = 1; a < actions_; ++a)
         best_next = std::max(best_next, target_q_(b, a * k + i));
-      const float target = reward + (terminal ? 0.0F : gamma * best_next * inv_dim);
-      const float mask = batch.masks == nullptr ? 1.0F : (*batch.masks)(b, i);
-      coefficients_(i, b) = learning_rate * mask * (target - online_q_(b, i) * inv_dim);
+      const float target_value = reward + (terminal ? 0.0F : gamma * best_next * inv_dim);
+      const float mask = batch.masks == nullptr ? 1.0F : (*batch.masks)(b, first_member + i);
+      coefficients_(i, b) = learning_rate * mask * (target_value - online_q_(b, i) * inv_dim);
     }
   }
   for_each_action_run([&](int action, Eigen::Index start, Eigen::Index length) {
-    weights_.middleRows(action * k, k).noalias() +=
+    weights.middleRows(action * k, k).noalias() +=
         coefficients_.middleCols(start, length) * batch.features.middleRows(start, length);
   });
 }

@@ -51,6 +51,10 @@ class StackedEnsemble {
   // with q = r (terminal) or r + gamma * max_a' Qbar_i(S'_b, a'). All estimates use the model as
   // it stood before the update.
   void td_update(const EncodedBatch& batch, float learning_rate, float gamma);
+  // The same update for sub-model `member` alone, in products of its own m rows: what k separate
+  // models would do (the stacking ablation of spec section 4). Updating every member this way,
+  // one after another, equals td_update() up to float rounding.
+  void td_update_member(int member, const EncodedBatch& batch, float learning_rate, float gamma);
 
   // The delayed (target) model becomes a copy of the current one.
   void sync_target();
@@ -62,6 +66,16 @@ class StackedEnsemble {
   RowMatrix model() const { return weights_ - prior_; }
 
  private:
+  // The rows of some sub-models, action-major like weights() itself: all of them, or one
+  // sub-model's m rows, which lie k rows apart.
+  using RowsView = Eigen::Map<RowMatrix, Eigen::Unaligned, Eigen::OuterStride<>>;
+  using ConstRowsView = Eigen::Map<const RowMatrix, Eigen::Unaligned, Eigen::OuterStride<>>;
+
+  // Eq. 4 for the `count` sub-models from `first_member` on whose rows weights and target hold:
+  // count = k (the stacked update) or 1 (one sub-model's).
+  void update_rows(RowsView weights, ConstRowsView target, Eigen::Index first_member,
+                   Eigen::Index count, const EncodedBatch& batch, float learning_rate, float gamma);
+
   int members_;
   int actions_;
   int dim_;
