@@ -36,6 +36,12 @@ struct Config {
   std::vector<double> obs_scale;            // empty: observations are encoded as they are
   std::vector<int> hidden_sizes{128, 256};  // the DQNs' hidden layers (spec section 5)
   int threads = 1;                          // the DQNs' LibTorch threads
+  // The HDC agent's edge optimisations (spec section 4, the paper's Table 1), each a switch for
+  // the ablation; the defaults are the optimised agent.
+  bool pre_encode = false;
+  bool batch_encode = true;
+  std::string mask_draw = "step";
+  bool stacked = true;
 
   bool operator==(const Config&) const = default;
 };

@@ -72,6 +72,29 @@ std::vector<ConfigKey> make_keys() {
       {"threads", &Config::threads,
        "DQNs: LibTorch's threads (1 measures every algorithm per core; HDC is single-threaded)",
        Range{1, 256}},
+      // Table 1's switches. They change how fast the HDC agent runs, not what it learns, except
+      // mask_draw (the mask's distribution over transitions) when mask_prob < 1.
+      {"pre_encode", &Config::pre_encode,
+       "HDC (Table 1 pre-encoding): true = each state is encoded once, to act in it, and its "
+       "features are kept with its transition, so training never re-encodes; costs "
+       "replay_capacity x 2 states x 2D floats of memory; false = the minibatch's states are "
+       "encoded at every update; the DQNs ignore it",
+       std::monostate{}},
+      {"batch_encode", &Config::batch_encode,
+       "HDC (Table 1 batching): true = the 2B states of a minibatch are encoded in one batched "
+       "call, false = one call per state; the same results; irrelevant with pre_encode = true; "
+       "the DQNs ignore it",
+       std::monostate{}},
+      {"mask_draw", &Config::mask_draw,
+       "HDC (Table 1 mask): a bootstrap mask drawn for every stored transition (step) or one per "
+       "sub-model at the start of each episode for all its transitions (episode, the unoptimised "
+       "original); alike when mask_prob = 1; the DQNs ignore it",
+       Choices{"step", "episode"}},
+      {"stacked", &Config::stacked,
+       "HDC (Table 1 stacking): true = the k sub-models in one (m*k) x 2D matrix, evaluated and "
+       "trained in the same matrix products; false = each sub-model in its own products, one "
+       "after another; the same results up to float rounding; the DQNs ignore it",
+       std::monostate{}},
   };
 }
 

@@ -12,13 +12,19 @@
 //            once the buffer holds a minibatch, sample B transitions, encode s and s' in one
 //            batched call and apply Eq. 4 to all sub-models at once; copy the target every
 //            target_sync steps or episodes.
+//
+// The config's pre_encode, batch_encode, mask_draw and stacked switch off (or on) the paper's
+// four edge optimisations one at a time (spec section 4, Table 1) to measure what each is worth.
 
 #include <cstdint>
+#include <span>
+#include <vector>
 
 #include "hdrl/agent.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/hdc/phasor_encoder.hpp"
 #include "hdrl/hdc/stacked_ensemble.hpp"
+#include "hdrl/replay/feature_store.hpp"
 #include "hdrl/replay/replay_buffer.hpp"
 #include "hdrl/rng.hpp"
 
@@ -45,6 +51,12 @@ class HdcAgent final : public Agent {
  private:
   void train_once();
   void draw_acting_member();
+  // The latest single-state encoding, cached_features_, becomes that of `observation`; with
+  // pre_encode it is reused when it already is.
+  void encode_latest(std::span<const float> observation);
+  void store_encodings(int slot, const Transition& transition);
+  void encode_minibatch();
+  void update_ensemble(const EncodedBatch& batch);
 
   Config config_;
   int action_count_;
@@ -54,12 +66,16 @@ class HdcAgent final : public Agent {
   PhasorEncoder encoder_;
   StackedEnsemble ensemble_;
   ReplayBuffer replay_;
+  FeatureStore features_;  // pre_encode only; grows as the buffer fills
   int acting_member_ = 0;
   long long steps_ = 0;
   long long episodes_ = 0;
   long long updates_ = 0;
   // Scratch, kept across steps so that the hot path allocates nothing.
-  RowMatrix act_features_;
+  std::vector<float> cached_observation_;  // pre_encode: what cached_features_ encodes
+  RowMatrix cached_features_;              // 1 x 2D
+  RowMatrix next_features_;                // 1 x 2D, pre_encode: an s' on its way to the cache
+  RowMatrix row_features_;                 // 1 x 2D, batch_encode = false: one state's
   Minibatch minibatch_;
   RowMatrix batch_states_;    // 2B x n: the minibatch's s, then its s'
   RowMatrix batch_features_;  // 2B x 2D
