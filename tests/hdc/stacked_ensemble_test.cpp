@@ -156,6 +156,31 @@ TEST(StackedEnsemble, LeavesASubModelUntouchedWhereItsMaskIsZero) {
   }
 }
 
+TEST(StackedEnsemble, UpdatingEachSubModelOnItsOwnEqualsTheStackedUpdate) {
+  Fixture stacked;
+  Fixture separate;
+  ASSERT_EQ(stacked.ensemble.weights(), separate.ensemble.weights());
+  stacked.ensemble.td_update(stacked.batch(&stacked.masks), 0.05F, 0.99F);
+  for (int i = 0; i < kMembers; ++i) {
+    separate.ensemble.td_update_member(i, separate.batch(&separate.masks), 0.05F, 0.99F);
+  }
+  EXPECT_NE(separate.ensemble.weights(), Fixture().ensemble.weights());
+  EXPECT_TRUE(separate.ensemble.weights().isApprox(stacked.ensemble.weights(), 1e-6F));
+}
+
+TEST(StackedEnsemble, UpdatingOneSubModelLeavesTheOthersAndTheTargetAlone) {
+  Fixture f;
+  const RowMatrix before = f.ensemble.weights();
+  const RowMatrix target = f.ensemble.target_weights();
+  f.ensemble.td_update_member(1, f.batch(nullptr), 0.05F, 0.99F);
+  EXPECT_EQ(f.ensemble.target_weights(), target);
+  for (int a = 0; a < kActions; ++a) {
+    EXPECT_EQ(f.ensemble.weights().row(f.ensemble.row(0, a)), before.row(f.ensemble.row(0, a)));
+    EXPECT_NE(f.ensemble.weights().row(f.ensemble.row(1, a)), before.row(f.ensemble.row(1, a)));
+    EXPECT_EQ(f.ensemble.weights().row(f.ensemble.row(2, a)), before.row(f.ensemble.row(2, a)));
+  }
+}
+
 TEST(StackedEnsemble, DoesNotBootstrapFromATerminalNextState) {
   // One terminal sample with reward r: the step is eta * (r - qhat), whatever the target says.
   Fixture f;
