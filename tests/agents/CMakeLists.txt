@@ -1,4 +1,4 @@
-hdrl_test(hdc_agent_test hdc_agent_test.cpp)
+hdrl_test(hdc_agent_test hdc_agent_test.cpp hdc_switches_test.cpp)
 hdrl_test(lunar_lander_heuristic_test lunar_lander_heuristic_test.cpp)
 hdrl_test(random_policy_test random_policy_test.cpp)
 hdrl_test(make_policy_test make_policy_test.cpp)
