@@ -68,6 +68,48 @@ TEST(Config, SetsEveryKindOfKeyFromItsTextForm) {
   EXPECT_EQ(config.obs_scale, (std::vector<double>{1.5, 3}));
 }
 
+TEST(Config, TableOneSwitchesDefaultToTheOptimisedAgent) {
+  for (const auto algorithm : hdc_algorithms()) {
+    const Config config = preset_for(algorithm);
+    EXPECT_FALSE(config.pre_encode) << algorithm;
+    EXPECT_TRUE(config.batch_encode) << algorithm;
+    EXPECT_EQ(config.mask_draw, "step") << algorithm;
+    EXPECT_TRUE(config.stacked) << algorithm;
+  }
+}
+
+TEST(Config, SetsTheTableOneSwitchesFromSetAndToml) {
+  Config from_set;
+  apply_assignment(from_set, "pre_encode=true");
+  apply_assignment(from_set, "batch_encode=false");
+  apply_assignment(from_set, "mask_draw=episode");
+  apply_assignment(from_set, "stacked=false");
+  EXPECT_NO_THROW(validate(from_set));
+  Config from_toml;
+  apply_toml_text(from_toml,
+                  "pre_encode = true\nbatch_encode = false\nmask_draw = \"episode\"\n"
+                  "stacked = false\n",
+                  "switches.toml");
+  EXPECT_EQ(from_toml, from_set);
+  EXPECT_TRUE(from_set.pre_encode);
+  EXPECT_FALSE(from_set.batch_encode);
+  EXPECT_EQ(from_set.mask_draw, "episode");
+  EXPECT_FALSE(from_set.stacked);
+}
+
+TEST(Config, RejectsABadTableOneSwitchNamingTheKey) {
+  Config config;
+  apply_assignment(config, "mask_draw=sometimes");
+  EXPECT_THAT(error_of([&] { validate(config); }),
+              HasSubstr("'mask_draw' = 'sometimes' is not one of step | episode"));
+  EXPECT_THAT(error_of([&] { apply_assignment(config, "stacked=maybe"); }),
+              HasSubstr("'stacked': 'maybe' is not true or false"));
+  EXPECT_THAT(error_of([&] { apply_toml_text(config, "pre_encode = 1\n", "a.toml"); }),
+              HasSubstr("'pre_encode' needs true or false"));
+  EXPECT_THAT(error_of([&] { apply_toml_text(config, "batch_encode = \"no\"\n", "a.toml"); }),
+              HasSubstr("'batch_encode' needs true or false"));
+}
+
 TEST(Config, RejectsAnUnknownKey) {
   Config config;
   EXPECT_THAT(error_of([&] { apply_assignment(config, "dimension=3"); }),
