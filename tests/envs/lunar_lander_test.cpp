@@ -162,7 +162,9 @@ TEST(LunarLander, RewardIsTheChangeInShapingLessTheFuelBurnt) {
     const double reward = env.step(action).reward;
     const std::vector<double> after = env.state();
     const double fuel = action == kMain ? 0.30 : (action == kNoop ? 0.0 : 0.03);
-    EXPECT_DOUBLE_EQ(reward, shaping_of(after) - shaping_of(before) - fuel) << "step " << i;
+    // Near, not equal: the shaping is a difference of sums of about 100, and this file's own
+    // arithmetic may be contracted into FMAs (the native build), the environment's is not.
+    EXPECT_NEAR(reward, shaping_of(after) - shaping_of(before) - fuel, 1e-9) << "step " << i;
     before = after;
   }
 }
