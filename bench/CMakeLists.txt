@@ -14,3 +14,14 @@ if(HDRL_WITH_TORCH)
   add_executable(dqn_bench dqn_bench.cpp)
   target_link_libraries(dqn_bench PRIVATE hdrl_dqn benchmark::benchmark_main hdrl_warnings hdrl_arch)
 endif()
+
+# training_step_bench: one training step of every algorithm on CartPole-long, HDC and DQN side
+# by side in one run. It lives beside the hdrl command because the DQN plugin is found next to
+# the executable.
+add_executable(training_step_bench training_step_bench.cpp)
+target_link_libraries(training_step_bench PRIVATE hdrl::hdrl benchmark::benchmark_main hdrl_warnings
+  hdrl_arch)
+set_target_properties(training_step_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+if(HDRL_WITH_TORCH)
+  add_dependencies(training_step_bench hdrl_dqn_plugin)
+endif()
