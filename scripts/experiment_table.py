@@ -1,0 +1,49 @@
+#!/usr/bin/env python3
+"""Prints an experiment's aggregate (DIR/aggregate.json, from hdrl experiment) as a Markdown
+table: the rows docs/REPRODUCTION.md quotes.
+
+usage: experiment_table.py DIR
+"""
+
+import json
+import sys
+from pathlib import Path
+
+
+def cell(metrics, name, digits=0, scale=1.0):
+    spread = metrics.get(name)
+    if not spread:
+        return "-"
+    text = f"{scale * spread['mean']:.{digits}f}"
+    if spread["sd"] is not None:
+        text += f" ± {scale * spread['sd']:.{digits}f}"
+    return text
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    experiment = json.loads((Path(sys.argv[1]) / "aggregate.json").read_text())
+    print("| variant | algo | env | seeds | final return (mean ± sd) | 95% interval | per seed "
+          "| wall s | µs/step (median) | speed-up | solved |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for group in experiment["groups"]:
+        m = group["metrics"]
+        final = m["final_return"]
+        low, high = final["ci95"]
+        interval = f"{low:.0f} to {high:.0f}" if low is not None else "-"
+        per_seed = ", ".join(f"{v:.0f}" for v in final["values"])
+        speedup = f"{m['speedup']['median']:.2f}x" if "speedup" in m else "-"
+        solved = "-"
+        if "solved" in m:
+            solved = f"{round(m['solved']['mean'] * m['solved']['n'])} of {m['solved']['n']}"
+            if "solved_episode" in m:
+                solved += f", at episode {m['solved_episode']['mean']:.0f}"
+        print(f"| {group['variant']} | {group['algo']} | {group['env']} | {group['trials']} "
+              f"| {cell(m, 'final_return')} | {interval} | {per_seed} "
+              f"| {m['wall_seconds']['mean']:.0f} | {m['us_per_step']['median']:.0f} "
+              f"| {speedup} | {solved} |")
+
+
+if __name__ == "__main__":
+    main()
