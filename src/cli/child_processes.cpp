@@ -5,8 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cerrno>
 #include <cstring>
+#include <array>
 #include <map>
 #include <thread>
 
@@ -20,6 +22,33 @@ namespace hdrl::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+void remember_signal(int signal) { g_stop_signal = signal; }
+
+// While trials run, SIGINT, SIGTERM and SIGHUP stop them too (not just this process, which
+// would leave them running on, unwatched): each handler only records the signal, and the wait
+// loop, woken by it, ends the children and reports.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = remember_signal;
+    sigemptyset(&action.sa_mask);
+    for (std::size_t i = 0; i < kSignals.size(); ++i) sigaction(kSignals[i], &action, &saved_[i]);
+  }
+  ~StopSignals() {
+    for (std::size_t i = 0; i < kSignals.size(); ++i) sigaction(kSignals[i], &saved_[i], nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  static constexpr std::array<int, 3> kSignals{SIGINT, SIGTERM, SIGHUP};
+  std::array<struct sigaction, 3> saved_{};
+};
 
 pid_t spawn(const ChildCommand& command) {
   posix_spawn_file_actions_t actions;
@@ -57,8 +86,17 @@ void run_children(const std::vector<ChildCommand>& commands, int jobs, const Chi
     Clock::time_point start;
   };
   std::map<pid_t, Running> running;
+  const StopSignals stop_signals;
   std::size_t next = 0;
   while (next < commands.size() || !running.empty()) {
+    if (g_stop_signal != 0) {
+      for (const auto& [pid, child] : running) kill(pid, SIGTERM);
+      for (const auto& [pid, child] : running) waitpid(pid, nullptr, 0);
+      throw Error(fmt::format("stopped by signal {}: {} running trials ended unfinished; a "
+                              "rerun finishes them and the {} not started",
+                              static_cast<int>(g_stop_signal), running.size(),
+                              commands.size() - next));
+    }
     while (next < commands.size() && static_cast<int>(running.size()) < jobs) {
       running[spawn(commands[next])] = {next, Clock::now()};
       if (events.started) events.started(next);
