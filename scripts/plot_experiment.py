@@ -71,7 +71,8 @@ def plot_curves(experiment, curves, x_column, x_label, path):
         ax.set_xlabel(x_label)
         ax.set_ylabel("return (20-episode moving average)")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8)
     save(fig, experiment, path)
 
 
@@ -123,7 +124,8 @@ def plot_final_vs_value(experiment, path):
         ax.set_xlabel(experiment["variable"] or "value")
         ax.set_ylabel("return at the last episode (mean, 95% interval)")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8)
     save(fig, experiment, path)
 
 
@@ -169,11 +171,7 @@ def plot_solved_vs_length(experiment, path):
             episode_ax.plot(*zip(*points), "o" + kind, label=algo.upper())
     solved_ax.set_ylabel("seeds solved (%)")
     episode_ax.set_ylabel("episode of the 50th optimal episode (solved seeds)")
-    for ax in (solved_ax, episode_ax):
-        ax.set_xlabel("chain length N")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    save(fig, experiment, path)
+    finish(fig, (solved_ax, episode_ax), "chain length N", experiment, path)
 
 
 def plot_chain_cost(experiment, path):
@@ -188,10 +186,15 @@ def plot_chain_cost(experiment, path):
     reward_ax.set_ylabel("cumulative reward until the run ended")
     time_ax.set_ylabel("time per episode, ms")
     time_ax.set_yscale("log")
-    for ax in (reward_ax, time_ax):
-        ax.set_xlabel("chain length N")
+    finish(fig, (reward_ax, time_ax), "chain length N", experiment, path)
+
+
+def finish(fig, axes, x_label, experiment, path):
+    for ax in axes:
+        ax.set_xlabel(x_label)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8)
     save(fig, experiment, path)
 
 

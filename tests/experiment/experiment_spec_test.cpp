@@ -58,21 +58,22 @@ TEST(Experiments, ChainCoversTenLengthsWithThePapersStoppingRule) {
               ::testing::IsSupersetOf({"--solve-return", "10", "--solve-count", "50"}));
 }
 
-TEST(Trial, LivesInADirectoryPerVariantAlgorithmEnvironmentAndSeed) {
+Trial bqhd_on_cartpole(const std::string& variant, std::uint64_t seed) {
   Trial trial;
-  trial.variant = "p=0.5";
+  trial.variant = variant;
   trial.algo = "bqhd";
   trial.env = "CartPole-long";
-  trial.seed = 3;
+  trial.seed = seed;
+  return trial;
+}
+
+TEST(Trial, LivesInADirectoryPerVariantAlgorithmEnvironmentAndSeed) {
+  const Trial trial = bqhd_on_cartpole("p=0.5", 3);
   EXPECT_EQ(trial.directory(), fs::path("trials/p=0.5/bqhd/CartPole-long/seed-3"));
 }
 
 TEST(Trial, PassesItsVariantsOverridesToTrain) {
-  Trial trial;
-  trial.variant = "D=1000";
-  trial.algo = "bqhd";
-  trial.env = "CartPole-long";
-  trial.seed = 1;
+  Trial trial = bqhd_on_cartpole("D=1000", 1);
   trial.sets = {"dim=1000"};
   trial.episodes = 200;
   EXPECT_EQ(trial.train_arguments(),
