@@ -50,6 +50,41 @@ class TrainCommand : public ::testing::Test {
   fs::path dir_;
 };
 
+TEST_F(TrainCommand, SolveRuleStopsOnceEnoughEpisodesReachTheReturn) {
+  // Every Chain episode returns at least 0, so the third episode completes the rule.
+  const auto result = run_hdrl(
+      "train --algo qhd --env Chain-10 --episodes 50 --solve-return 0 --solve-count 3 --out " +
+      out());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto summary = nlohmann::json::parse(read(dir_ / "run" / "summary.json"));
+  EXPECT_EQ(summary["episodes"], 3);
+  EXPECT_EQ(summary["solved_episode"], 3);
+  EXPECT_EQ(summary["solve_rule"]["count"], 3);
+}
+
+TEST_F(TrainCommand, SolveRuleUnmetRunsTheBudgetAndRecordsNull) {
+  const auto result = run_hdrl(
+      "train --algo qhd --env Chain-10 --episodes 4 --solve-return 11 --solve-count 1 --out " +
+      out());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto summary = nlohmann::json::parse(read(dir_ / "run" / "summary.json"));
+  EXPECT_EQ(summary["episodes"], 4);
+  EXPECT_TRUE(summary["solved_episode"].is_null());
+}
+
+TEST_F(TrainCommand, SolveRuleNeedsBothPartsAndAPositiveCount) {
+  const auto half = run_hdrl("train --algo qhd --env Chain-10 --episodes 4 --solve-count 2 --out " +
+                             out());
+  EXPECT_NE(half.exit_code, 0);
+  EXPECT_THAT(half.output, HasSubstr("--solve-return"));
+  const auto zero = run_hdrl(
+      "train --algo qhd --env Chain-10 --episodes 4 --solve-return 10 --solve-count 0 --out " +
+      out());
+  EXPECT_EQ(zero.exit_code, 1);
+  EXPECT_THAT(zero.output, HasSubstr("--solve-count must be positive"));
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "episodes.csv"));
+}
+
 TEST_F(TrainCommand, WritesEpisodesCsvAndSummaryJson) {
   const auto result = run_hdrl(
       "train --algo bqhd --env CartPole-v1 --episodes 5 --seed 1 --set dim=256 --out " + out());
