@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,7 @@
 #include <tuple>
 
 #include "../support/command.hpp"
+#include "hdrl/config.hpp"
 #include "hdrl/experiment/experiment_spec.hpp"
 
 namespace hdrl {
@@ -69,6 +71,11 @@ class QuickExperiment : public ExperimentDirectory,
 
 TEST_P(QuickExperiment, WritesEveryTrialTheAggregateAndThePlots) {
   const ExperimentSpec spec = load_experiment(kExperiments, GetParam(), true);
+  const auto& dqns = dqn_algorithms();
+  const bool runs_dqn = std::any_of(spec.algos.begin(), spec.algos.end(), [&](const auto& algo) {
+    return std::find(dqns.begin(), dqns.end(), algo) != dqns.end();
+  });
+  if (runs_dqn && !HDRL_HAS_DQN) GTEST_SKIP() << "this build has no DQN agents";
   const auto result = experiment(GetParam() + " --quick --jobs 2");
   ASSERT_EQ(result.exit_code, 0) << result.output;
 
