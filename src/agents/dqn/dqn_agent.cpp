@@ -5,6 +5,7 @@
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <fmt/format.h>
+#include <malloc.h>
 #include <torch/optim/adam.h>
 #include <torch/utils.h>
 
@@ -22,6 +23,22 @@ namespace {
 // The Huber loss is quadratic within 1 of the target and linear beyond (Mnih et al. 2015's
 // error clipping), as in the reference baselines.
 constexpr double kHuberDelta = 1.0;
+
+// LibTorch frees and re-allocates the same few hundred kilobytes of activations and gradients
+// at every update. By default glibc gives freed memory at the top of its heap back to the
+// system and faults it in again, zeroed, at the next update: page faults and page clearing
+// took about half of TDQN's time on CartPole-long (71 against 165 steps/s measured with and
+// without). Keeping freed memory in the process, as PyTorch users get from jemalloc or
+// tcmalloc, makes the baseline what a competent user runs. Process-wide, so set once.
+void keep_freed_memory_in_process() {
+  static const bool done = [] {
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    mallopt(M_TOP_PAD, 64 << 20);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    return true;
+  }();
+  static_cast<void>(done);
+}
 
 // k MLPs of one shape, each layer's weights stacked as [k, in, out] so that one batched matrix
 // product (baddbmm) runs that layer of all k networks at once: no loop over the networks.
@@ -161,6 +178,7 @@ DqnAgent::DqnAgent(const Config& config, int observation_size, int action_count,
   if (action_count <= 0) throw Error(fmt::format("agent needs actions, got {}", action_count));
   // Process-wide: every algorithm is measured on config.threads cores (1 by default).
   torch::set_num_threads(config_.threads);
+  keep_freed_memory_in_process();
   // Weight initialisation draws from a LibTorch generator of its own, seeded from the run's seed,
   // so that two agents in one process do not share (or disturb) torch's global generator.
   at::Generator generator =
