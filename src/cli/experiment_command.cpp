@@ -35,6 +35,8 @@ struct ExperimentArgs {
   bool quick = false;
   std::optional<int> seeds;
   std::optional<int> jobs;
+  std::vector<std::string> algos;
+  std::vector<std::string> envs;
   std::string out;
   std::string experiments = HDRL_SOURCE_DIR "/experiments";
   bool plot = true;
@@ -251,6 +253,7 @@ void run(const ExperimentArgs& args) {
     if (*args.seeds < 1) throw Error(fmt::format("--seeds must be positive, got {}", *args.seeds));
     spec.seeds = *args.seeds;
   }
+  keep_only(spec, args.algos, args.envs);
   const int jobs = args.jobs.value_or(
       spec.jobs.value_or(std::max(1, static_cast<int>(std::thread::hardware_concurrency()))));
   if (jobs < 1) throw Error(fmt::format("--jobs must be positive, got {}", jobs));
@@ -289,6 +292,10 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_flag("--quick", args->quick, "A few seconds' size of the experiment (its [quick] table)");
   cmd->add_option("--seeds", args->seeds, "Seeds 0..N-1 per configuration (default: the file's)");
   cmd->add_option("--jobs", args->jobs, "Trials at a time (default: the file's, else all cores)");
+  cmd->add_option("--algos", args->algos, "Only these of its algorithms (comma-separated)")
+      ->delimiter(',');
+  cmd->add_option("--envs", args->envs, "Only these of its environments (comma-separated)")
+      ->delimiter(',');
   cmd->add_option("--out", args->out, "Output directory (default: results/NAME, quick: "
                                       "results/NAME-quick)");
   cmd->add_option("--experiments", args->experiments, "Directory of experiment files")

@@ -267,7 +267,8 @@ nlohmann::json aggregate(const ExperimentSpec& spec, const std::vector<TrialResu
   nlohmann::json json = {
       {"experiment", spec.name}, {"description", spec.description}, {"quick", quick},
       {"seeds", spec.seeds},     {"variable", spec.variable},       {"baseline", spec.baseline},
-      {"plots", spec.plots},     {"groups", nlohmann::json::array()}};
+      {"plots", spec.plots},     {"algos", spec.algos},             {"envs", spec.envs},
+      {"groups", nlohmann::json::array()}};
   if (spec.episodes) json["episodes"] = *spec.episodes;
   if (spec.steps) json["steps"] = *spec.steps;
   if (spec.solve) json["solve"] = {{"return", spec.solve->min_return}, {"count", spec.solve->count}};

@@ -4,6 +4,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <iterator>
 #include <set>
 
 #include "hdrl/config.hpp"
@@ -265,6 +266,34 @@ ExperimentSpec load_experiment(const fs::path& directory, const std::string& nam
   }
   check(spec, path.string());
   return spec;
+}
+
+namespace {
+
+// The members of `all` that `wanted` names, in all's order; every wanted name must be one.
+std::vector<std::string> subset(const std::vector<std::string>& all,
+                                const std::vector<std::string>& wanted, std::string_view what,
+                                const std::string& experiment) {
+  if (wanted.empty()) return all;
+  for (const auto& name : wanted) {
+    if (std::find(all.begin(), all.end(), name) == all.end()) {
+      throw Error(fmt::format("experiment '{}' has no {} '{}' (it has: {})", experiment, what,
+                              name, fmt::join(all, ", ")));
+    }
+  }
+  std::vector<std::string> kept;
+  std::copy_if(all.begin(), all.end(), std::back_inserter(kept), [&](const std::string& name) {
+    return std::find(wanted.begin(), wanted.end(), name) != wanted.end();
+  });
+  return kept;
+}
+
+}  // namespace
+
+void keep_only(ExperimentSpec& spec, const std::vector<std::string>& algos,
+               const std::vector<std::string>& envs) {
+  spec.algos = subset(spec.algos, algos, "algorithm", spec.name);
+  spec.envs = subset(spec.envs, envs, "environment", spec.name);
 }
 
 std::vector<std::string> experiment_names(const fs::path& directory) {

@@ -186,6 +186,28 @@ TEST_F(ExperimentDirectory, RejectsNonPositiveSeedsAndJobs) {
   EXPECT_FALSE(fs::exists(out_ / "trials"));
 }
 
+TEST_F(ExperimentDirectory, RunsPartOfAnExperimentAndTheRestLater) {
+  const auto part = experiment("chain --quick --algos qhd,bqhd --envs Chain-20 --no-plot");
+  ASSERT_EQ(part.exit_code, 0) << part.output;
+  EXPECT_THAT(part.output, HasSubstr("4 trials (0 finished before)"));
+  const nlohmann::json aggregate = nlohmann::json::parse(read(out_ / "aggregate.json"));
+  EXPECT_EQ(aggregate["algos"], (nlohmann::json{"qhd", "bqhd"}));
+  EXPECT_EQ(aggregate["envs"], (nlohmann::json{"Chain-20"}));
+  EXPECT_EQ(aggregate["groups"].size(), 2U);
+  EXPECT_FALSE(fs::exists(out_ / "trials/default/tqhd"));
+
+  const auto more = experiment("chain --quick --algos qhd,bqhd --no-plot");
+  ASSERT_EQ(more.exit_code, 0) << more.output;
+  EXPECT_THAT(more.output, HasSubstr("8 trials (4 finished before)"));
+}
+
+TEST_F(ExperimentDirectory, RejectsAnAlgorithmTheExperimentDoesNotRunBeforeAnyTrial) {
+  const auto result = experiment("fig8a --quick --algos bqhd,ddqn");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output, HasSubstr("experiment 'fig8a' has no algorithm 'ddqn'"));
+  EXPECT_FALSE(fs::exists(out_ / "trials"));
+}
+
 TEST_F(ExperimentDirectory, NamesTheKnownExperimentsForAnUnknownOne) {
   const auto result = experiment("fig99");
   EXPECT_EQ(result.exit_code, 1);

@@ -81,6 +81,31 @@ TEST(Trial, PassesItsVariantsOverridesToTrain) {
                                       "--seed", "1", "--episodes", "200", "--set", "dim=1000"}));
 }
 
+TEST(KeepOnly, KeepsTheNamedAlgorithmsAndEnvironmentsInTheExperimentsOrder) {
+  ExperimentSpec spec = load_experiment(kExperiments, "chain", false);
+  keep_only(spec, {"bqhd", "qhd"}, {"Chain-30", "Chain-10"});
+  EXPECT_EQ(spec.algos, (std::vector<std::string>{"qhd", "bqhd"}));
+  EXPECT_EQ(spec.envs, (std::vector<std::string>{"Chain-10", "Chain-30"}));
+  EXPECT_EQ(spec.trials().size(), 2U * 2U * 5U);
+}
+
+TEST(KeepOnly, AnEmptyListKeepsEverything) {
+  ExperimentSpec spec = load_experiment(kExperiments, "chain", false);
+  const ExperimentSpec whole = spec;
+  keep_only(spec, {}, {"Chain-100"});
+  EXPECT_EQ(spec.algos, whole.algos);
+  EXPECT_EQ(spec.envs, (std::vector<std::string>{"Chain-100"}));
+}
+
+TEST(KeepOnly, RejectsANameTheExperimentDoesNotHave) {
+  ExperimentSpec spec = load_experiment(kExperiments, "fig8a", false);
+  EXPECT_THAT([&] { keep_only(spec, {"ddqn"}, {}); },
+              ::testing::ThrowsMessage<Error>(
+                  HasSubstr("experiment 'fig8a' has no algorithm 'ddqn' (it has: bqhd)")));
+  EXPECT_THAT([&] { keep_only(spec, {}, {"Chain-10"}); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("has no environment 'Chain-10'")));
+}
+
 class BadExperimentFile : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -64,6 +64,11 @@ struct ExperimentSpec {
 // hdrl::Error naming the file, line and key for anything malformed, unknown or out of range.
 ExperimentSpec load_experiment(const std::filesystem::path& directory, const std::string& name,
                                bool quick);
+// Keeps only the named algorithms and environments (an empty list keeps them all), in the
+// spec's order: part of an experiment, e.g. without its most expensive baselines. Throws
+// hdrl::Error for a name the experiment does not have.
+void keep_only(ExperimentSpec& spec, const std::vector<std::string>& algos,
+               const std::vector<std::string>& envs);
 // The names of DIRECTORY/*.toml, sorted.
 std::vector<std::string> experiment_names(const std::filesystem::path& directory);
 
