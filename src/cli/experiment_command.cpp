@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -20,6 +21,8 @@
 
 #include "child_processes.hpp"
 #include "commands.hpp"
+#include "hdrl/agents/dqn/make_dqn_agent.hpp"
+#include "hdrl/config.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/experiment/aggregate.hpp"
 #include "hdrl/experiment/experiment_spec.hpp"
@@ -247,6 +250,22 @@ void print_results(const fs::path& out) {
   }
 }
 
+// Said once, before any trial starts, rather than by every DQN trial as it fails.
+void refuse_missing_dqn_agents(const ExperimentSpec& spec) {
+  if (dqn_agents_built()) return;
+  const auto& dqns = dqn_algorithms();
+  std::vector<std::string> named;
+  std::copy_if(spec.algos.begin(), spec.algos.end(), std::back_inserter(named),
+               [&](const std::string& algo) {
+                 return std::find(dqns.begin(), dqns.end(), algo) != dqns.end();
+               });
+  if (named.empty()) return;
+  throw Error(fmt::format(
+      "experiment '{}' runs {}, and this build of hdrl has no DQN agents (configured with "
+      "HDRL_WITH_TORCH=OFF): give --algos without them, or rebuild with libtorch-dev installed",
+      spec.name, fmt::join(named, ", ")));
+}
+
 void run(const ExperimentArgs& args) {
   ExperimentSpec spec = load_experiment(args.experiments, args.name, args.quick);
   if (args.seeds) {
@@ -254,6 +273,7 @@ void run(const ExperimentArgs& args) {
     spec.seeds = *args.seeds;
   }
   keep_only(spec, args.algos, args.envs);
+  refuse_missing_dqn_agents(spec);
   const int jobs = args.jobs.value_or(
       spec.jobs.value_or(std::max(1, static_cast<int>(std::thread::hardware_concurrency()))));
   if (jobs < 1) throw Error(fmt::format("--jobs must be positive, got {}", jobs));

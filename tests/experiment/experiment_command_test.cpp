@@ -75,8 +75,13 @@ TEST_P(QuickExperiment, WritesEveryTrialTheAggregateAndThePlots) {
   const bool runs_dqn = std::any_of(spec.algos.begin(), spec.algos.end(), [&](const auto& algo) {
     return std::find(dqns.begin(), dqns.end(), algo) != dqns.end();
   });
-  if (runs_dqn && !HDRL_HAS_DQN) GTEST_SKIP() << "this build has no DQN agents";
   const auto result = experiment(GetParam() + " --quick --jobs 2");
+  if (runs_dqn && !HDRL_HAS_DQN) {
+    EXPECT_EQ(result.exit_code, 1);
+    EXPECT_THAT(result.output, HasSubstr("this build of hdrl has no DQN agents"));
+    EXPECT_FALSE(fs::exists(out_ / "trials")) << "refused before the first trial";
+    return;
+  }
   ASSERT_EQ(result.exit_code, 0) << result.output;
 
   std::set<std::tuple<std::string, std::string, std::string>> groups;

@@ -41,6 +41,8 @@ Factory load_factory() {
 
 }  // namespace
 
+bool dqn_agents_built() { return true; }
+
 std::unique_ptr<Agent> make_dqn_agent(const Config& config, int observation_size, int action_count,
                                       std::uint64_t seed) {
   static std::once_flag loaded;

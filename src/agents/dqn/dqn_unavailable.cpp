@@ -6,6 +6,8 @@
 
 namespace hdrl {
 
+bool dqn_agents_built() { return false; }
+
 std::unique_ptr<Agent> make_dqn_agent(const Config& /*config*/, int /*observation_size*/,
                                       int /*action_count*/, std::uint64_t /*seed*/) {
   throw Error(

@@ -16,4 +16,8 @@ namespace hdrl {
 std::unique_ptr<Agent> make_dqn_agent(const Config& config, int observation_size, int action_count,
                                       std::uint64_t seed);
 
+// Whether this build has the DQN agents (configured with HDRL_WITH_TORCH=ON), so that a run of
+// many trials can refuse them before the first one starts.
+bool dqn_agents_built();
+
 }  // namespace hdrl
