@@ -19,8 +19,8 @@ const TaskDefault kCartPoleScale{
 // paper's sigma = 5 at D = 2000, too little to keep the sub-models apart on CartPole.
 const TaskDefault kCartPolePrior{
     "prior_scale=150",
-    "prior spread ~2.4 in Q units: BQHD 1993 on CartPole-long over 5 seeds, against 1507 with "
-    "63 and 288 with 5 (docs/REPRODUCTION.md, tuning log)",
+    "prior spread ~2.4 in Q units: BQHD 1999 on CartPole-long over 5 seeds, against 1511 with "
+    "63 and 225 with 5 (docs/REPRODUCTION.md, tuning log)",
     {"tqhd", "bqhd"}};
 const TaskDefault kAcrobotScale{
     "obs_scale=1,1,1,1,0.3,0.15",
