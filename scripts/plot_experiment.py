@@ -158,6 +158,12 @@ def by_algo_over_length(experiment):
     return lines
 
 
+def tick_every_length(experiment, axes):
+    lengths = sorted({chain_length(g) for g in experiment["groups"]})
+    for ax in axes:
+        ax.set_xticks(lengths)
+
+
 def plot_solved_vs_length(experiment, path):
     fig, (solved_ax, episode_ax) = plt.subplots(1, 2, figsize=(11, 4))
     for algo, groups in by_algo_over_length(experiment).items():
@@ -170,7 +176,8 @@ def plot_solved_vs_length(experiment, path):
         if points:
             episode_ax.plot(*zip(*points), "o" + kind, label=algo.upper())
     solved_ax.set_ylabel("seeds solved (%)")
-    episode_ax.set_ylabel("episode of the 50th optimal episode (solved seeds)")
+    episode_ax.set_ylabel("episode of the 50th optimal one (solved seeds)")
+    tick_every_length(experiment, (solved_ax, episode_ax))
     finish(fig, (solved_ax, episode_ax), "chain length N", experiment, path)
 
 
@@ -186,6 +193,7 @@ def plot_chain_cost(experiment, path):
     reward_ax.set_ylabel("cumulative reward until the run ended")
     time_ax.set_ylabel("time per episode, ms")
     time_ax.set_yscale("log")
+    tick_every_length(experiment, (reward_ax, time_ax))
     finish(fig, (reward_ax, time_ax), "chain length N", experiment, path)
 
 
