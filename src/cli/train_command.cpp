@@ -51,6 +51,18 @@ Config build_config(const TrainArgs& args) {
   return config;
 }
 
+// Says which of the task's measured defaults this run starts from, so that a setting the user
+// did not choose is never silent.
+void report_task_defaults(const TrainArgs& args) {
+  const std::vector<TaskDefault> applied = task_defaults_for(args.env, args.algo);
+  if (applied.empty()) return;
+  std::cout << fmt::format("{} defaults for {} (--config and --set override them):\n", args.env,
+                           args.algo);
+  for (const TaskDefault& entry : applied) {
+    std::cout << fmt::format("  {}: {}\n", entry.assignment, entry.why);
+  }
+}
+
 // The solve rule (the paper's chain protocol: the run ends once `count` episodes have returned
 // at least `return`); `solved_episode` is set to the episode that completed it.
 RunLimits build_limits(const TrainArgs& args, std::optional<long long>& solved_episode) {
@@ -78,6 +90,7 @@ void run(const TrainArgs& args) {
   const RunLimits limits = build_limits(args, solved_episode);
   std::unique_ptr<Env> env = make_env(args.env, env_options);
   const Config config = build_config(args);
+  report_task_defaults(args);
   const auto observation_size = static_cast<int>(env->observation_space().size());
   const int action_count = env->action_space().n;
   std::unique_ptr<Agent> agent =

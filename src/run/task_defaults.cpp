@@ -1,6 +1,7 @@
 #include "hdrl/run/task_defaults.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 
 namespace hdrl {
@@ -13,7 +14,8 @@ const std::vector<std::string_view> kEncoderAlgorithms{"qhd", "tqhd", "bqhd"};
 // alike, so each observation is scaled until its typical range spans a few radians of phase.
 const TaskDefault kCartPoleScale{
     "obs_scale=2,2,20,3",
-    "spec section 8: moved BQHD from 267 to the 2000-step cap (pole angle ends at +-0.21 rad)",
+    "the pole angle ends the episode at +-0.21 rad, invisible to a kernel one unit wide; BQHD went "
+    "from 267 to the 2000-step cap with it (docs/REPRODUCTION.md, tuning log)",
     kEncoderAlgorithms};
 // With Eq. 5's 1/D a prior N(0, sigma^2) spreads each Q-value by sigma / sqrt(2D): 0.08 for the
 // paper's sigma = 5 at D = 2000, too little to keep the sub-models apart on CartPole.
@@ -24,7 +26,8 @@ const TaskDefault kCartPolePrior{
     {"tqhd", "bqhd"}};
 const TaskDefault kAcrobotScale{
     "obs_scale=1,1,1,1,0.3,0.15",
-    "spec section 8: BQHD reaches Acrobot-sparse's goal in 83-98% of late episodes, never raw",
+    "the Python reference's BQHD reached Acrobot-sparse's goal in 83-98% of late episodes with it, "
+    "never with the raw observations; ours scores 95 +- 11 (docs/REPRODUCTION.md, table2)",
     kEncoderAlgorithms};
 
 const std::map<std::string_view, std::vector<TaskDefault>>& table() {
@@ -45,12 +48,20 @@ const std::vector<TaskDefault>& task_defaults(std::string_view env_name) {
   return found == table().end() ? none : found->second;
 }
 
+std::vector<TaskDefault> task_defaults_for(std::string_view env_name,
+                                           std::string_view algorithm) {
+  std::vector<TaskDefault> applying;
+  std::copy_if(task_defaults(env_name).begin(), task_defaults(env_name).end(),
+               std::back_inserter(applying), [algorithm](const TaskDefault& entry) {
+                 return entry.algorithms.empty() ||
+                        std::ranges::find(entry.algorithms, algorithm) != entry.algorithms.end();
+               });
+  return applying;
+}
+
 void apply_task_defaults(Config& config, std::string_view env_name, std::string_view algorithm) {
-  for (const auto& entry : task_defaults(env_name)) {
-    const bool applies = entry.algorithms.empty() ||
-                         std::find(entry.algorithms.begin(), entry.algorithms.end(), algorithm) !=
-                             entry.algorithms.end();
-    if (applies) apply_assignment(config, entry.assignment);
+  for (const auto& entry : task_defaults_for(env_name, algorithm)) {
+    apply_assignment(config, entry.assignment);
   }
 }
 

@@ -14,6 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::run_hdrl;
 
 class TrainCommand : public ::testing::Test {
@@ -104,6 +105,25 @@ TEST_F(TrainCommand, WritesEpisodesCsvAndSummaryJson) {
   EXPECT_EQ(result.output.find('\r'), std::string::npos) << "progress noise on a pipe";
 }
 
+TEST_F(TrainCommand, NamesTheTaskDefaultsItStartsFromAndWhy) {
+  const auto bqhd = run_hdrl("train --algo bqhd --env CartPole-v1 --episodes 1 --set dim=64 --out " +
+                             out("bqhd"));
+  ASSERT_EQ(bqhd.exit_code, 0) << bqhd.output;
+  EXPECT_THAT(bqhd.output, HasSubstr("CartPole-v1 defaults for bqhd"));
+  EXPECT_THAT(bqhd.output, HasSubstr("obs_scale=2,2,20,3: the pole angle"));
+  EXPECT_THAT(bqhd.output, HasSubstr("prior_scale=150: "));
+
+  const auto qhd = run_hdrl("train --algo qhd --env CartPole-v1 --episodes 1 --set dim=64 --out " +
+                            out("qhd"));
+  ASSERT_EQ(qhd.exit_code, 0) << qhd.output;
+  EXPECT_THAT(qhd.output, HasSubstr("obs_scale=2,2,20,3"));
+  EXPECT_THAT(qhd.output, Not(HasSubstr("prior_scale=")));
+
+  const auto chain = run_hdrl("train --algo bqhd --env Chain-10 --episodes 1 --out " + out("chain"));
+  ASSERT_EQ(chain.exit_code, 0) << chain.output;
+  EXPECT_THAT(chain.output, Not(HasSubstr("defaults for")));
+}
+
 TEST_F(TrainCommand, TakesConfigFileAndSetsInThatOrder) {
   const auto config = write_file("c.toml", "dim = 300\nprior_scale = 7.5\n");
   const auto result = run_hdrl("train --algo tqhd --env Chain-10 --steps 200 --config " + config +
@@ -155,7 +175,7 @@ TEST_P(TrainCommandRejects, BadInputWithOneClearMessage) {
   const auto result = run_hdrl(arguments);
   EXPECT_NE(result.exit_code, 0);
   EXPECT_THAT(result.output, HasSubstr(GetParam().message));
-  EXPECT_THAT(result.output, ::testing::Not(HasSubstr("internal error")));
+  EXPECT_THAT(result.output, Not(HasSubstr("internal error")));
   EXPECT_FALSE(fs::exists(dir_ / "run" / "episodes.csv")) << "wrote a run for bad input";
 }
 

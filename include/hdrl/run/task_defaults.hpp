@@ -19,6 +19,8 @@ struct TaskDefault {
 
 // The defaults of the task registered as env_name (exact name, or "Chain-N" for every chain).
 const std::vector<TaskDefault>& task_defaults(std::string_view env_name);
+// Those of them that are for `algorithm`, in the order they are applied.
+std::vector<TaskDefault> task_defaults_for(std::string_view env_name, std::string_view algorithm);
 void apply_task_defaults(Config& config, std::string_view env_name, std::string_view algorithm);
 
 }  // namespace hdrl
