@@ -2,54 +2,22 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <string>
 
 #include "../support/command.hpp"
+#include "../support/scratch_directory.hpp"
 
 namespace hdrl {
 namespace {
 
-namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing::run_hdrl;
 
 // Suite names carry ddqn/bdqn/tdqn in lower case so that `ctest -R dqn` selects them.
-class DdqnTrainCommand : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = test->name();
-    std::replace(name.begin(), name.end(), '/', '-');  // a parameterised test's name has one
-    dir_ = fs::temp_directory_path() / ("hdrl-dqn-train-" + std::to_string(getpid()) + "-" + name);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string out(const std::string& name) const { return (dir_ / name).string(); }
-  static std::string read(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-  // episodes.csv without its wall_seconds column.
-  static std::string without_wall_time(const std::string& csv) {
-    std::stringstream in(csv);
-    std::string line;
-    std::string result;
-    while (std::getline(in, line)) result += line.substr(0, line.rfind(',')) + "\n";
-    return result;
-  }
-
-  fs::path dir_;
-};
+class DdqnTrainCommand : public testing::ScratchDirectoryTest {};
 
 TEST_F(DdqnTrainCommand, TrainsDdqnWithItsPresetAndRawObservations) {
   const auto result =

@@ -1,15 +1,14 @@
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <string>
 
 #include "../support/command.hpp"
+#include "../support/scratch_directory.hpp"
 
 namespace hdrl {
 namespace {
@@ -19,37 +18,14 @@ using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
 using testing::run_hdrl;
 
-class EvalCommand : public ::testing::Test {
+class EvalCommand : public testing::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(test->test_suite_name()) + "-" + test->name();
-    std::replace(name.begin(), name.end(), '/', '-');
-    dir_ = fs::temp_directory_path() / ("hdrl-eval-" + std::to_string(getpid()) + "-" + name);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string out(const std::string& name = "run") const { return (dir_ / name).string(); }
-  static std::string read(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
   nlohmann::json summary(const std::string& name = "run") const {
     return nlohmann::json::parse(read(dir_ / name / "summary.json"));
   }
-  // episodes.csv without its wall_seconds column.
   std::string episodes_without_wall_time(const std::string& name) const {
-    std::stringstream in(read(dir_ / name / "episodes.csv"));
-    std::string line, result;
-    while (std::getline(in, line)) result += line.substr(0, line.rfind(',')) + "\n";
-    return result;
+    return without_wall_time(read(dir_ / name / "episodes.csv"));
   }
-
-  fs::path dir_;
 };
 
 TEST_F(EvalCommand, HeuristicLandsTheLunarLanderAndRecordsTheRunAsTrainDoes) {

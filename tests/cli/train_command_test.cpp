@@ -1,13 +1,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <string>
 
 #include "../support/command.hpp"
+#include "../support/scratch_directory.hpp"
 
 namespace hdrl {
 namespace {
@@ -17,39 +17,7 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using testing::run_hdrl;
 
-class TrainCommand : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ =
-        fs::temp_directory_path() / ("hdrl-train-" + std::to_string(getpid()) + "-" + test->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string out(const std::string& name = "run") const { return (dir_ / name).string(); }
-  std::string write_file(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
-  static std::string read(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-  // episodes.csv without its wall_seconds column.
-  static std::string without_wall_time(const std::string& csv) {
-    std::stringstream in(csv);
-    std::string line;
-    std::string result;
-    while (std::getline(in, line)) result += line.substr(0, line.rfind(',')) + "\n";
-    return result;
-  }
-
-  fs::path dir_;
-};
+class TrainCommand : public testing::ScratchDirectoryTest {};
 
 TEST_F(TrainCommand, SolveRuleStopsOnceEnoughEpisodesReachTheReturn) {
   // Every Chain episode returns at least 0, so the third episode completes the rule.

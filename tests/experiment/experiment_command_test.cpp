@@ -3,17 +3,16 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <tuple>
 
 #include "../support/command.hpp"
+#include "../support/scratch_directory.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/experiment/experiment_spec.hpp"
 
@@ -26,13 +25,6 @@ using testing::run_hdrl;
 
 const fs::path kExperiments = fs::path(HDRL_SOURCE_DIR) / "experiments";
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
@@ -40,24 +32,13 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
-// The returns column of an episodes.csv: what a deterministic rerun must reproduce.
-std::vector<std::string> returns_of(const fs::path& episodes) {
-  std::vector<std::string> returns;
-  for (const auto& line : lines_of(read(episodes))) {
-    returns.push_back(line.substr(0, line.rfind(',')));  // all but the wall time
-  }
-  return returns;
-}
-
-class ExperimentDirectory : public ::testing::Test {
+class ExperimentDirectory : public testing::ScratchDirectoryTest {
  protected:
+  // The command makes its --out directory itself: hand it one that does not exist yet.
   void SetUp() override {
-    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    std::replace(name.begin(), name.end(), '/', '-');
-    out_ = fs::temp_directory_path() / ("hdrl-experiment-" + std::to_string(getpid()) + "-" + name);
-    fs::remove_all(out_);
+    ScratchDirectoryTest::SetUp();
+    out_ = dir_ / "experiment";
   }
-  void TearDown() override { fs::remove_all(out_); }
 
   testing::CommandResult experiment(const std::string& arguments) {
     return run_hdrl("experiment " + arguments + " --out '" + out_.string() + "'");
@@ -149,7 +130,7 @@ INSTANTIATE_TEST_SUITE_P(EveryExperiment, QuickExperiment,
 TEST_F(ExperimentDirectory, RerunSkipsFinishedTrialsAndRedoesAnUnfinishedOneIdentically) {
   ASSERT_EQ(experiment("fig8a --quick --no-plot").exit_code, 0);
   const fs::path trial = out_ / "trials/p=0.5/bqhd/CartPole-long/seed-1";
-  const auto before = returns_of(trial / "episodes.csv");
+  const auto before = without_wall_time(read(trial / "episodes.csv"));
 
   const auto again = experiment("fig8a --quick --no-plot");
   ASSERT_EQ(again.exit_code, 0) << again.output;
@@ -161,7 +142,7 @@ TEST_F(ExperimentDirectory, RerunSkipsFinishedTrialsAndRedoesAnUnfinishedOneIden
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_THAT(resumed.output, HasSubstr("8 trials (7 finished before)"));
   EXPECT_THAT(resumed.output, HasSubstr("[8/8] p=0.5 bqhd CartPole-long seed 1 done"));
-  EXPECT_EQ(returns_of(trial / "episodes.csv"), before);
+  EXPECT_EQ(without_wall_time(read(trial / "episodes.csv")), before);
 }
 
 TEST_F(ExperimentDirectory, MoreSeedsLaterAddsTrialsAndKeepsTheFinishedOnes) {

@@ -2,13 +2,12 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
 
+#include "../support/scratch_directory.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
@@ -106,27 +105,17 @@ TEST(KeepOnly, RejectsANameTheExperimentDoesNotHave) {
               ::testing::ThrowsMessage<Error>(HasSubstr("has no environment 'Chain-10'")));
 }
 
-class BadExperimentFile : public ::testing::Test {
+class BadExperimentFile : public testing::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    directory_ = fs::temp_directory_path() /
-                 ("hdrl-spec-" + std::to_string(getpid()) + "-" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
   std::string error_of(const std::string& text) {
-    std::ofstream(directory_ / "bad.toml") << text;
+    write_file("bad.toml", text);
     try {
-      load_experiment(directory_, "bad", false);
+      load_experiment(dir_, "bad", false);
     } catch (const Error& e) {
       return e.what();
     }
     return "no error";
   }
-
-  fs::path directory_;
 };
 
 constexpr const char* kValid =
@@ -186,9 +175,9 @@ TEST_F(BadExperimentFile, RejectsABaselineThatIsNotAVariant) {
 }
 
 TEST_F(BadExperimentFile, ListsTheKnownExperimentsForAnUnknownName) {
-  std::ofstream(directory_ / "known.toml") << kValid;
+  write_file("known.toml", kValid);
   try {
-    load_experiment(directory_, "unknown", false);
+    load_experiment(dir_, "unknown", false);
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), ::testing::AllOf(HasSubstr("no experiment 'unknown'"),
