@@ -8,6 +8,7 @@
 #include <set>
 #include <vector>
 
+#include "../support/acting_members.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
@@ -31,29 +32,16 @@ void feed(HdcAgent& agent, int transitions, bool terminated = false) {
 
 TEST(HdcAgent, TqhdMayChangeItsActingSubModelBetweenSteps) {
   HdcAgent agent(small("tqhd"), 4, 2, 0);
-  agent.on_episode_start();
-  std::set<int> members;
-  for (int t = 0; t < 50; ++t) {
-    agent.act(kObservation);
-    members.insert(agent.acting_member());
-  }
+  const auto members = testing::members_acting_within_an_episode(agent, kObservation, /*steps=*/50);
   EXPECT_GT(members.size(), 3U);
 }
 
 TEST(HdcAgent, BqhdKeepsItsActingSubModelForAWholeEpisode) {
   HdcAgent agent(small("bqhd"), 4, 2, 0);
-  std::set<int> members_across_episodes;
-  for (int episode = 0; episode < 30; ++episode) {
-    agent.on_episode_start();
-    const int member = agent.acting_member();
-    for (int t = 0; t < 20; ++t) {
-      agent.act(kObservation);
-      ASSERT_EQ(agent.acting_member(), member);
-    }
-    agent.on_episode_end();
-    members_across_episodes.insert(member);
-  }
-  EXPECT_GT(members_across_episodes.size(), 3U);
+  const auto acting = testing::members_acting_across_episodes(agent, kObservation, /*episodes=*/30,
+                                                              /*steps_per_episode=*/20);
+  EXPECT_EQ(acting.changes_within_episodes, 0);
+  EXPECT_GT(acting.members.size(), 3U);
 }
 
 TEST(HdcAgent, QhdDecaysEpsilonLinearlyOverItsSchedule) {
