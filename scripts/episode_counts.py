@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""Counts, per group of an experiment's trials (DIR/trials/VARIANT/ALGO/ENV/seed-S), the
+episodes that returned at least --min-return, the first such episode, and the episode
+lengths: what a sparse task's 20-episode average of 0 hides. Prints a Markdown table.
+
+usage: episode_counts.py DIR [--min-return R]   (default: any positive return)
+"""
+
+import argparse
+import csv
+from pathlib import Path
+
+
+def counts(episode_return, min_return):
+    return episode_return > 0 if min_return is None else episode_return >= min_return
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("directory", type=Path)
+    parser.add_argument("--min-return", type=float, default=None)
+    args = parser.parse_args()
+
+    groups = {}
+    for episodes_file in sorted((args.directory / "trials").glob("*/*/*/seed-*/episodes.csv")):
+        variant, algo, env, seed = episodes_file.parts[-5:-1]
+        with episodes_file.open() as f:
+            rows = list(csv.DictReader(f))
+        if not rows:
+            raise SystemExit(f"{episodes_file}: no episodes")
+        reached = [int(r["episode"]) for r in rows if counts(float(r["return"]), args.min_return)]
+        lengths = [int(r["length"]) for r in rows]
+        groups.setdefault((variant, algo, env), []).append(
+            {"seed": seed, "reached": reached, "lengths": lengths})
+    if not groups:
+        raise SystemExit(f"{args.directory}: no finished trials under trials/")
+
+    threshold = "> 0" if args.min_return is None else f">= {args.min_return:g}"
+    print(f"| variant | algo | env | episodes returning {threshold} | first (seed: episode)"
+          " | mean length | longest |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for (variant, algo, env), trials in groups.items():
+        episodes = sum(len(t["lengths"]) for t in trials)
+        reached = sum(len(t["reached"]) for t in trials)
+        first = ", ".join(f"{t['seed']}: {t['reached'][0]}" for t in trials if t["reached"]) or "-"
+        lengths = [n for t in trials for n in t["lengths"]]
+        print(f"| {variant} | {algo} | {env} | {reached} of {episodes} | {first} "
+              f"| {sum(lengths) / len(lengths):.0f} | {max(lengths)} |")
+
+
+if __name__ == "__main__":
+    main()
