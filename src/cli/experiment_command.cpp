@@ -15,8 +15,10 @@
 #include <numeric>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "child_processes.hpp"
@@ -43,6 +45,7 @@ struct ExperimentArgs {
   std::string out;
   std::string experiments = HDRL_SOURCE_DIR "/experiments";
   bool plot = true;
+  bool finished_only = false;
 };
 
 // A trial's identity on disk: reused on a rerun only if it was run with the same arguments.
@@ -250,6 +253,33 @@ void print_results(const fs::path& out) {
   }
 }
 
+// The trials of the configurations none of whose trials is pending: a configuration with
+// some seeds unfinished is left out whole, so that no mean is over fewer seeds than it says.
+std::vector<Trial> trials_of_finished_configurations(const ExperimentSpec& spec,
+                                                  const std::vector<Trial>& trials,
+                                                  const std::vector<Trial>& pending,
+                                                  const fs::path& out) {
+  auto configuration = [](const Trial& trial) {
+    return std::tuple(trial.variant, trial.algo, trial.env);
+  };
+  std::set<std::tuple<std::string, std::string, std::string>> unfinished;
+  std::set<std::tuple<std::string, std::string, std::string>> all;
+  for (const Trial& trial : pending) unfinished.insert(configuration(trial));
+  for (const Trial& trial : trials) all.insert(configuration(trial));
+  std::vector<Trial> finished;
+  std::copy_if(trials.begin(), trials.end(), std::back_inserter(finished),
+               [&](const Trial& trial) { return !unfinished.contains(configuration(trial)); });
+  if (finished.empty()) {
+    throw Error(fmt::format("no configuration of experiment '{}' has finished all its trials in {}",
+                            spec.name, out.string()));
+  }
+  std::cout << fmt::format(
+      "experiment {}: aggregating the {} of {} configurations whose trials have all finished, "
+      "in {} (aggregate.json lists the rest under left_out)\n",
+      spec.name, all.size() - unfinished.size(), all.size(), out.string());
+  return finished;
+}
+
 // Said once, before any trial starts, rather than by every DQN trial as it fails.
 void refuse_missing_dqn_agents(const ExperimentSpec& spec) {
   if (dqn_agents_built()) return;
@@ -286,14 +316,19 @@ void run(const ExperimentArgs& args) {
   for (const Trial& trial : trials) {
     if (state_of(out / trial.directory(), trial) == TrialState::pending) pending.push_back(trial);
   }
-  std::cout << fmt::format("experiment {}{}: {} trials ({} finished before), {} at a time, in {}\n",
-                           spec.name, args.quick ? " (quick)" : "", trials.size(),
-                           trials.size() - pending.size(), jobs, out.string())
-            << std::flush;
-  run_trials(pending, trials.size() - pending.size(), jobs, out);
+  const std::vector<Trial> aggregated =
+      args.finished_only ? trials_of_finished_configurations(spec, trials, pending, out) : trials;
+  if (!args.finished_only) {
+    std::cout << fmt::format(
+                     "experiment {}{}: {} trials ({} finished before), {} at a time, in {}\n",
+                     spec.name, args.quick ? " (quick)" : "", trials.size(),
+                     trials.size() - pending.size(), jobs, out.string())
+              << std::flush;
+    run_trials(pending, trials.size() - pending.size(), jobs, out);
+  }
 
   std::vector<TrialResult> results;
-  for (const Trial& trial : trials) results.push_back(read_trial_result(out, trial));
+  for (const Trial& trial : aggregated) results.push_back(read_trial_result(out, trial));
   write_aggregate(spec, results, args.quick, out);
   print_results(out);
   if (args.plot && !spec.plots.empty()) plot(out);
@@ -321,6 +356,9 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--experiments", args->experiments, "Directory of experiment files")
       ->capture_default_str();
   cmd->add_flag("!--no-plot", args->plot, "Skip the matplotlib plots");
+  cmd->add_flag("--finished-only", args->finished_only,
+                "Run no trial: aggregate and plot the configurations whose trials have all "
+                "finished (aggregate.json names the rest under left_out)");
   cmd->footer(
       "Trials run as separate `hdrl train` processes under DIR/trials/. A rerun skips the "
       "finished ones and starts the unfinished ones over, so an interrupted experiment loses "

@@ -261,6 +261,24 @@ std::vector<double> moving_average_curve(const std::vector<double>& returns) {
   return curve;
 }
 
+// The experiment's configurations that have no results, each once, in the experiment's order.
+nlohmann::json left_out(const ExperimentSpec& spec, const std::vector<Group>& groups) {
+  nlohmann::json configurations = nlohmann::json::array();
+  for (const Trial& trial : spec.trials()) {
+    const nlohmann::json configuration = {
+        {"variant", trial.variant}, {"algo", trial.algo}, {"env", trial.env}};
+    const bool has_results = std::any_of(groups.begin(), groups.end(), [&](const Group& group) {
+      return group.variant->name == trial.variant && group.algo == trial.algo &&
+             group.env == trial.env;
+    });
+    if (!has_results && std::find(configurations.begin(), configurations.end(), configuration) ==
+                            configurations.end()) {
+      configurations.push_back(configuration);
+    }
+  }
+  return configurations;
+}
+
 nlohmann::json aggregate(const ExperimentSpec& spec, const std::vector<TrialResult>& results,
                          bool quick) {
   const std::vector<Group> groups = group_results(spec, results);
@@ -268,7 +286,7 @@ nlohmann::json aggregate(const ExperimentSpec& spec, const std::vector<TrialResu
       {"experiment", spec.name}, {"description", spec.description}, {"quick", quick},
       {"seeds", spec.seeds},     {"variable", spec.variable},       {"baseline", spec.baseline},
       {"plots", spec.plots},     {"algos", spec.algos},             {"envs", spec.envs},
-      {"groups", nlohmann::json::array()}};
+      {"groups", nlohmann::json::array()}, {"left_out", left_out(spec, groups)}};
   if (spec.episodes) json["episodes"] = *spec.episodes;
   if (spec.steps) json["steps"] = *spec.steps;
   if (spec.solve) json["solve"] = {{"return", spec.solve->min_return}, {"count", spec.solve->count}};

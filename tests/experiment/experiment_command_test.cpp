@@ -180,11 +180,41 @@ TEST_F(ExperimentDirectory, RunsPartOfAnExperimentAndTheRestLater) {
   EXPECT_EQ(aggregate["algos"], (nlohmann::json{"qhd", "bqhd"}));
   EXPECT_EQ(aggregate["envs"], (nlohmann::json{"Chain-20"}));
   EXPECT_EQ(aggregate["groups"].size(), 2U);
+  EXPECT_EQ(aggregate["left_out"], nlohmann::json::array());
   EXPECT_FALSE(fs::exists(out_ / "trials/default/tqhd"));
 
   const auto more = experiment("chain --quick --algos qhd,bqhd --no-plot");
   ASSERT_EQ(more.exit_code, 0) << more.output;
   EXPECT_THAT(more.output, HasSubstr("8 trials (4 finished before)"));
+}
+
+TEST_F(ExperimentDirectory, FinishedOnlyAggregatesTheFinishedConfigurationsAndRunsNothing) {
+  ASSERT_EQ(experiment("chain --quick --algos qhd --no-plot").exit_code, 0);
+  // One of bqhd's two seeds on Chain-10: that configuration is unfinished, not half-aggregated.
+  ASSERT_EQ(experiment("chain --quick --algos bqhd --envs Chain-10 --seeds 1 --no-plot").exit_code,
+            0);
+
+  const auto partial = experiment("chain --quick --algos qhd,bqhd --finished-only --no-plot");
+  ASSERT_EQ(partial.exit_code, 0) << partial.output;
+  EXPECT_THAT(partial.output, HasSubstr("the 2 of 4 configurations whose trials have all finished"));
+  EXPECT_THAT(partial.output, ::testing::Not(HasSubstr("[1/")));
+  EXPECT_FALSE(fs::exists(out_ / "trials/default/bqhd/Chain-10/seed-1/summary.json"));
+  EXPECT_FALSE(fs::exists(out_ / "trials/default/bqhd/Chain-20"));
+
+  const nlohmann::json aggregate = nlohmann::json::parse(read(out_ / "aggregate.json"));
+  ASSERT_EQ(aggregate["groups"].size(), 2U);
+  for (const auto& group : aggregate["groups"]) EXPECT_EQ(group["algo"], "qhd");
+  EXPECT_EQ(aggregate["left_out"], nlohmann::json::parse(R"([
+      {"variant": "default", "algo": "bqhd", "env": "Chain-10"},
+      {"variant": "default", "algo": "bqhd", "env": "Chain-20"}])"));
+}
+
+TEST_F(ExperimentDirectory, FinishedOnlyRefusesADirectoryWithNoFinishedConfiguration) {
+  const auto result = experiment("fig8a --quick --finished-only --no-plot");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output,
+              HasSubstr("no configuration of experiment 'fig8a' has finished all its trials"));
+  EXPECT_FALSE(fs::exists(out_ / "aggregate.json"));
 }
 
 TEST_F(ExperimentDirectory, RejectsAnAlgorithmTheExperimentDoesNotRunBeforeAnyTrial) {

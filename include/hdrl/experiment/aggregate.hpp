@@ -28,6 +28,8 @@ TrialResult read_trial_result(const std::filesystem::path& experiment_directory,
 // The paper's learning-curve smoothing: the mean of the last (up to) 20 returns at each episode.
 std::vector<double> moving_average_curve(const std::vector<double>& returns);
 
+// "left_out" lists the experiment's configurations (variant, algorithm, environment) that
+// `results` has no trial of.
 nlohmann::json aggregate(const ExperimentSpec& spec, const std::vector<TrialResult>& results,
                          bool quick);
 
