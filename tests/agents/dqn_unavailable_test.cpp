@@ -6,18 +6,20 @@
 #include <filesystem>
 
 #include "../support/command.hpp"
+#include "../support/scratch_directory.hpp"
 
 namespace hdrl {
 namespace {
 
-TEST(DdqnUnavailable, TrainSaysThisBuildHasNoDqnAgents) {
-  const auto out = std::filesystem::temp_directory_path() / "hdrl-dqn-unavailable";
-  const auto result =
-      testing::run_hdrl("train --algo ddqn --env CartPole-v1 --episodes 1 --out " + out.string());
+using DdqnUnavailable = testing::ScratchDirectoryTest;
+
+TEST_F(DdqnUnavailable, TrainSaysThisBuildHasNoDqnAgents) {
+  const auto result = testing::run_hdrl("train --algo ddqn --env CartPole-v1 --episodes 1 --out " +
+                                        out());
   EXPECT_NE(result.exit_code, 0);
   EXPECT_THAT(result.output, ::testing::HasSubstr("this build of hdrl has no DQN agents "
                                                   "(configured with HDRL_WITH_TORCH=OFF)"));
-  EXPECT_FALSE(std::filesystem::exists(out / "episodes.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "run" / "episodes.csv"));
 }
 
 }  // namespace
