@@ -28,6 +28,7 @@
 #include "hdrl/error.hpp"
 #include "hdrl/experiment/aggregate.hpp"
 #include "hdrl/experiment/experiment_spec.hpp"
+#include "hdrl/experiment/merge_aggregates.hpp"
 #include "progress_line.hpp"
 
 namespace hdrl::cli {
@@ -46,6 +47,7 @@ struct ExperimentArgs {
   std::string experiments = HDRL_SOURCE_DIR "/experiments";
   bool plot = true;
   bool finished_only = false;
+  std::vector<std::string> merge;
 };
 
 // A trial's identity on disk: reused on a rerun only if it was run with the same arguments.
@@ -229,6 +231,16 @@ void plot(const fs::path& out) {
   }
 }
 
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw Error(fmt::format("cannot read '{}'", file.string()));
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(fmt::format("'{}' is not JSON: {}", file.string(), e.what()));
+  }
+}
+
 void print_results(const fs::path& out) {
   std::ifstream in(out / "aggregate.json");
   const nlohmann::json aggregate = nlohmann::json::parse(in);
@@ -255,10 +267,11 @@ void print_results(const fs::path& out) {
 
 // The trials of the configurations none of whose trials is pending: a configuration with
 // some seeds unfinished is left out whole, so that no mean is over fewer seeds than it says.
+// None is an error unless earlier aggregates are merged in.
 std::vector<Trial> trials_of_finished_configurations(const ExperimentSpec& spec,
                                                   const std::vector<Trial>& trials,
                                                   const std::vector<Trial>& pending,
-                                                  const fs::path& out) {
+                                                  const fs::path& out, bool merging) {
   auto configuration = [](const Trial& trial) {
     return std::tuple(trial.variant, trial.algo, trial.env);
   };
@@ -269,7 +282,7 @@ std::vector<Trial> trials_of_finished_configurations(const ExperimentSpec& spec,
   std::vector<Trial> finished;
   std::copy_if(trials.begin(), trials.end(), std::back_inserter(finished),
                [&](const Trial& trial) { return !unfinished.contains(configuration(trial)); });
-  if (finished.empty()) {
+  if (finished.empty() && !merging) {
     throw Error(fmt::format("no configuration of experiment '{}' has finished all its trials in {}",
                             spec.name, out.string()));
   }
@@ -317,7 +330,9 @@ void run(const ExperimentArgs& args) {
     if (state_of(out / trial.directory(), trial) == TrialState::pending) pending.push_back(trial);
   }
   const std::vector<Trial> aggregated =
-      args.finished_only ? trials_of_finished_configurations(spec, trials, pending, out) : trials;
+      args.finished_only
+          ? trials_of_finished_configurations(spec, trials, pending, out, !args.merge.empty())
+          : trials;
   if (!args.finished_only) {
     std::cout << fmt::format(
                      "experiment {}{}: {} trials ({} finished before), {} at a time, in {}\n",
@@ -329,7 +344,15 @@ void run(const ExperimentArgs& args) {
 
   std::vector<TrialResult> results;
   for (const Trial& trial : aggregated) results.push_back(read_trial_result(out, trial));
-  write_aggregate(spec, results, args.quick, out);
+  nlohmann::json combined = aggregate(spec, results, args.quick);
+  for (const std::string& earlier : args.merge) {
+    const std::size_t before = combined["groups"].size();
+    combined = merge_aggregates(spec, std::move(combined), read_json(earlier), earlier);
+    std::cout << fmt::format("merged {} configurations' results from {}\n",
+                             combined["groups"].size() - before, earlier);
+  }
+  fs::create_directories(out);
+  write_aggregate(combined, spec, results, out);
   print_results(out);
   if (args.plot && !spec.plots.empty()) plot(out);
   std::cout << fmt::format("wrote {}/aggregate.csv, aggregate.json, curves.csv{}\n", out.string(),
@@ -359,6 +382,11 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_flag("--finished-only", args->finished_only,
                 "Run no trial: aggregate and plot the configurations whose trials have all "
                 "finished (aggregate.json names the rest under left_out)");
+  cmd->add_option("--merge", args->merge,
+                  "Also aggregate the groups of an earlier aggregate.json of this experiment "
+                  "(another sitting's) for the configurations DIR has no results of; where both "
+                  "have one, their per-seed results must agree")
+      ->check(CLI::ExistingFile);
   cmd->footer(
       "Trials run as separate `hdrl train` processes under DIR/trials/. A rerun skips the "
       "finished ones and starts the unfinished ones over, so an interrupted experiment loses "

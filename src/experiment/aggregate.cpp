@@ -261,22 +261,33 @@ std::vector<double> moving_average_curve(const std::vector<double>& returns) {
   return curve;
 }
 
-// The experiment's configurations that have no results, each once, in the experiment's order.
-nlohmann::json left_out(const ExperimentSpec& spec, const std::vector<Group>& groups) {
-  nlohmann::json configurations = nlohmann::json::array();
+nlohmann::json configurations(const ExperimentSpec& spec) {
+  nlohmann::json list = nlohmann::json::array();
   for (const Trial& trial : spec.trials()) {
     const nlohmann::json configuration = {
         {"variant", trial.variant}, {"algo", trial.algo}, {"env", trial.env}};
-    const bool has_results = std::any_of(groups.begin(), groups.end(), [&](const Group& group) {
-      return group.variant->name == trial.variant && group.algo == trial.algo &&
-             group.env == trial.env;
-    });
-    if (!has_results && std::find(configurations.begin(), configurations.end(), configuration) ==
-                            configurations.end()) {
-      configurations.push_back(configuration);
+    if (std::find(list.begin(), list.end(), configuration) == list.end()) {
+      list.push_back(configuration);
     }
   }
-  return configurations;
+  return list;
+}
+
+bool is_group_of(const nlohmann::json& group, const nlohmann::json& configuration) {
+  return group.at("variant") == configuration.at("variant") &&
+         group.at("algo") == configuration.at("algo") && group.at("env") == configuration.at("env");
+}
+
+nlohmann::json left_out(const ExperimentSpec& spec, const nlohmann::json& groups) {
+  nlohmann::json missing = nlohmann::json::array();
+  for (const auto& configuration : configurations(spec)) {
+    if (std::none_of(groups.begin(), groups.end(), [&](const nlohmann::json& group) {
+          return is_group_of(group, configuration);
+        })) {
+      missing.push_back(configuration);
+    }
+  }
+  return missing;
 }
 
 nlohmann::json aggregate(const ExperimentSpec& spec, const std::vector<TrialResult>& results,
@@ -286,19 +297,19 @@ nlohmann::json aggregate(const ExperimentSpec& spec, const std::vector<TrialResu
       {"experiment", spec.name}, {"description", spec.description}, {"quick", quick},
       {"seeds", spec.seeds},     {"variable", spec.variable},       {"baseline", spec.baseline},
       {"plots", spec.plots},     {"algos", spec.algos},             {"envs", spec.envs},
-      {"groups", nlohmann::json::array()}, {"left_out", left_out(spec, groups)}};
+      {"groups", nlohmann::json::array()}};
   if (spec.episodes) json["episodes"] = *spec.episodes;
   if (spec.steps) json["steps"] = *spec.steps;
   if (spec.solve) json["solve"] = {{"return", spec.solve->min_return}, {"count", spec.solve->count}};
   for (const auto& group : groups) json["groups"].push_back(group_json(group, groups, spec.baseline));
+  json["left_out"] = left_out(spec, json["groups"]);
   return json;
 }
 
-void write_aggregate(const ExperimentSpec& spec, const std::vector<TrialResult>& results,
-                     bool quick, const fs::path& directory) {
-  const nlohmann::json json = aggregate(spec, results, quick);
-  write_atomically(directory / "aggregate.json", json.dump(2) + "\n");
-  write_atomically(directory / "aggregate.csv", aggregate_csv(json));
+void write_aggregate(const nlohmann::json& aggregate, const ExperimentSpec& spec,
+                     const std::vector<TrialResult>& results, const fs::path& directory) {
+  write_atomically(directory / "aggregate.json", aggregate.dump(2) + "\n");
+  write_atomically(directory / "aggregate.csv", aggregate_csv(aggregate));
   write_atomically(directory / "curves.csv", curves_csv(group_results(spec, results)));
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -214,6 +215,98 @@ TEST_F(ExperimentDirectory, FinishedOnlyRefusesADirectoryWithNoFinishedConfigura
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_THAT(result.output,
               HasSubstr("no configuration of experiment 'fig8a' has finished all its trials"));
+  EXPECT_FALSE(fs::exists(out_ / "aggregate.json"));
+}
+
+// An aggregate without the times, which differ from run to run.
+nlohmann::json without_times(nlohmann::json aggregate) {
+  for (auto& group : aggregate["groups"]) {
+    for (const char* time : {"wall_seconds", "us_per_step", "seconds_per_episode"}) {
+      EXPECT_EQ(group["metrics"].erase(time), 1U) << time;
+    }
+  }
+  return aggregate;
+}
+
+class MergedSittings : public ExperimentDirectory {
+ protected:
+  // An earlier sitting that ran QHD on the quick chain, of which only the aggregate is kept.
+  void SetUp() override {
+    ExperimentDirectory::SetUp();
+    earlier_ = dir_ / "earlier";
+    const auto sitting = run_hdrl("experiment chain --quick --algos qhd --no-plot --out '" +
+                                  earlier_.string() + "'");
+    ASSERT_EQ(sitting.exit_code, 0) << sitting.output;
+    fs::remove_all(earlier_ / "trials");
+  }
+
+  std::string merge_earlier() const {
+    return " --merge '" + (earlier_ / "aggregate.json").string() + "'";
+  }
+
+  fs::path earlier_;
+};
+
+TEST_F(MergedSittings, GiveTheAggregateOfOneRunOfAllTheirConfigurations) {
+  ASSERT_EQ(experiment("chain --quick --algos bqhd --no-plot").exit_code, 0);
+  const auto merged =
+      experiment("chain --quick --algos qhd,bqhd --finished-only --no-plot" + merge_earlier());
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  EXPECT_THAT(merged.output, HasSubstr("merged 2 configurations' results from"));
+
+  const fs::path whole = dir_ / "whole";
+  ASSERT_EQ(run_hdrl("experiment chain --quick --algos qhd,bqhd --no-plot --out '" +
+                     whole.string() + "'")
+                .exit_code,
+            0);
+  const auto merged_aggregate = nlohmann::json::parse(read(out_ / "aggregate.json"));
+  EXPECT_EQ(merged_aggregate["left_out"], nlohmann::json::array());
+  EXPECT_EQ(without_times(merged_aggregate)["groups"],
+            without_times(nlohmann::json::parse(read(whole / "aggregate.json")))["groups"]);
+  EXPECT_EQ(lines_of(read(out_ / "aggregate.csv")).size(),
+            lines_of(read(whole / "aggregate.csv")).size());
+}
+
+TEST_F(MergedSittings, RefuseResultsThatDifferFromThisRunsAndKeepTheAggregateWritten) {
+  nlohmann::json tampered = nlohmann::json::parse(read(earlier_ / "aggregate.json"));
+  tampered["groups"][0]["metrics"]["total_steps"]["values"][1] = 1.0;
+  std::ofstream(earlier_ / "aggregate.json") << tampered.dump(2);
+  ASSERT_EQ(experiment("chain --quick --algos qhd --no-plot").exit_code, 0);
+  const std::string written = read(out_ / "aggregate.json");
+
+  const auto merged = experiment("chain --quick --algos qhd --finished-only --no-plot" +
+                                 merge_earlier());
+  EXPECT_EQ(merged.exit_code, 1);
+  EXPECT_THAT(merged.output, HasSubstr("qhd on Chain-10 seed 1 has total_steps = 1.0"));
+  EXPECT_THAT(merged.output, HasSubstr("cannot be merged"));
+  EXPECT_EQ(read(out_ / "aggregate.json"), written);
+}
+
+TEST_F(MergedSittings, RefuseAnAggregateOfOtherSizes) {
+  ASSERT_EQ(experiment("chain --quick --algos bqhd --seeds 1 --no-plot").exit_code, 0);
+  const auto merged = experiment("chain --quick --algos qhd,bqhd --seeds 1 --finished-only "
+                                 "--no-plot" + merge_earlier());
+  EXPECT_EQ(merged.exit_code, 1);
+  EXPECT_THAT(merged.output, HasSubstr("its seeds is 2, this run's is 1"));
+}
+
+TEST_F(MergedSittings, RefuseAFileThatIsNoAggregate) {
+  std::ofstream(dir_ / "broken.json") << "{\"groups\": [";
+  std::ofstream(dir_ / "other.json") << "{\"rows\": []}";
+  for (const auto& [file, message] :
+       {std::pair{"broken.json", "is not JSON"}, std::pair{"other.json", "no \"groups\""}}) {
+    const auto merged = experiment("chain --quick --algos qhd --finished-only --no-plot --merge '" +
+                                   (dir_ / file).string() + "'");
+    EXPECT_EQ(merged.exit_code, 1) << file;
+    EXPECT_THAT(merged.output, HasSubstr(message)) << file;
+  }
+  EXPECT_FALSE(fs::exists(out_ / "aggregate.json"));
+}
+
+TEST_F(MergedSittings, RefuseAnExperimentWhosePlotsNeedTheLearningCurves) {
+  const auto merged = experiment("fig8a --quick --finished-only --no-plot" + merge_earlier());
+  EXPECT_EQ(merged.exit_code, 1);
+  EXPECT_THAT(merged.output, HasSubstr("plots learning curves"));
   EXPECT_FALSE(fs::exists(out_ / "aggregate.json"));
 }
 

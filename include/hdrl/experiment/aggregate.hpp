@@ -28,14 +28,21 @@ TrialResult read_trial_result(const std::filesystem::path& experiment_directory,
 // The paper's learning-curve smoothing: the mean of the last (up to) 20 returns at each episode.
 std::vector<double> moving_average_curve(const std::vector<double>& returns);
 
-// "left_out" lists the experiment's configurations (variant, algorithm, environment) that
-// `results` has no trial of.
+// The experiment's configurations, {variant, algo, env} each once, in the order of its trials.
+nlohmann::json configurations(const ExperimentSpec& spec);
+bool is_group_of(const nlohmann::json& group, const nlohmann::json& configuration);
+// The configurations that none of `groups` (an aggregate's "groups") is of.
+nlohmann::json left_out(const ExperimentSpec& spec, const nlohmann::json& groups);
+
+// "left_out" lists the experiment's configurations that `results` has no trial of.
 nlohmann::json aggregate(const ExperimentSpec& spec, const std::vector<TrialResult>& results,
                          bool quick);
 
-// Writes aggregate.csv, aggregate.json and curves.csv into `directory`, each through a temporary
-// file so that a reader never sees half of one.
-void write_aggregate(const ExperimentSpec& spec, const std::vector<TrialResult>& results,
-                     bool quick, const std::filesystem::path& directory);
+// Writes `aggregate` as aggregate.json and aggregate.csv, and the learning curves of `results`
+// as curves.csv, into `directory`, each through a temporary file so that a reader never sees
+// half of one.
+void write_aggregate(const nlohmann::json& aggregate, const ExperimentSpec& spec,
+                     const std::vector<TrialResult>& results,
+                     const std::filesystem::path& directory);
 
 }  // namespace hdrl
