@@ -1,6 +1,6 @@
 #pragma once
 
-// Runs the built hdrl command in a shell and captures what it printed and how it exited.
+// Runs a command (the built hdrl, a script) in a shell: what it printed and how it exited.
 
 #include <sys/wait.h>
 
@@ -15,8 +15,8 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult run_hdrl(const std::string& arguments, const std::string& stdin_file = "") {
-  std::string command = std::string("'") + HDRL_COMMAND + "' " + arguments;
+// A shell command line, its standard input from stdin_file (default: none).
+inline CommandResult run_command(std::string command, const std::string& stdin_file = "") {
   command += stdin_file.empty() ? " < /dev/null" : " < '" + stdin_file + "'";
   command += " 2>&1";
   CommandResult result;
@@ -29,6 +29,10 @@ inline CommandResult run_hdrl(const std::string& arguments, const std::string& s
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+inline CommandResult run_hdrl(const std::string& arguments, const std::string& stdin_file = "") {
+  return run_command(std::string("'") + HDRL_COMMAND + "' " + arguments, stdin_file);
 }
 
 }  // namespace hdrl::testing

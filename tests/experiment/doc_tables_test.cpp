@@ -1,0 +1,123 @@
+// The scripts that turn an experiment's outputs into docs/REPRODUCTION.md's tables, run on
+// --quick experiments: one row per group, the numbers of the aggregate, usage errors named.
+
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../support/command.hpp"
+#include "../support/scratch_directory.hpp"
+
+namespace hdrl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+using testing::run_command;
+using testing::run_hdrl;
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// A Markdown table row's cells, without the outer bars.
+std::vector<std::string> cells_of(const std::string& row) {
+  std::vector<std::string> cells;
+  std::istringstream in(row.substr(1));
+  for (std::string cell; std::getline(in, cell, '|');) {
+    cells.push_back(cell.substr(1, cell.size() - 2));
+  }
+  return cells;
+}
+
+class DocTables : public testing::ScratchDirectoryTest {
+ protected:
+  void run_experiment(const std::string& arguments) {
+    const auto result =
+        run_hdrl(fmt::format("experiment {} --quick --no-plot --out '{}'", arguments,
+                             (dir_ / "experiment").string()));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+  }
+
+  nlohmann::json aggregate() const {
+    return nlohmann::json::parse(read(dir_ / "experiment" / "aggregate.json"));
+  }
+
+  testing::CommandResult script(const std::string& name, const std::string& arguments) const {
+    return run_command(fmt::format("'{}' '{}/scripts/{}' '{}' {}", HDRL_PYTHON, HDRL_SOURCE_DIR,
+                                   name, (dir_ / "experiment").string(), arguments));
+  }
+};
+
+TEST_F(DocTables, ExperimentTableHasARowPerGroupWithTheFinalReturnOfEverySeed) {
+  run_experiment("fig8a");
+  const auto table = script("experiment_table.py", "");
+  ASSERT_EQ(table.exit_code, 0) << table.output;
+  const auto lines = lines_of(table.output);
+  const nlohmann::json groups = aggregate()["groups"];
+  ASSERT_EQ(lines.size(), 2 + groups.size()) << table.output;
+  EXPECT_THAT(lines[0], StartsWith("| variant | algo | env | seeds | final return"));
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto cells = cells_of(lines[2 + g]);
+    ASSERT_EQ(cells.size(), cells_of(lines[0]).size()) << lines[2 + g];
+    EXPECT_EQ(cells[0], groups[g]["variant"]);
+    EXPECT_EQ(cells[1], groups[g]["algo"]);
+    std::vector<std::string> per_seed;
+    for (const auto& value : groups[g]["metrics"]["final_return"]["values"]) {
+      per_seed.push_back(fmt::format("{:.0f}", value.get<double>()));
+    }
+    EXPECT_EQ(cells[6], fmt::format("{}", fmt::join(per_seed, ", ")));
+  }
+}
+
+TEST_F(DocTables, ExperimentTableByLengthHasAColumnPerChainLengthAndARowPerAlgorithm) {
+  run_experiment("chain --algos qhd,bqhd");
+  const auto table = script("experiment_table.py", "--by-length");
+  ASSERT_EQ(table.exit_code, 0) << table.output;
+  const auto lines = lines_of(table.output);
+  ASSERT_EQ(lines.size(), 4U) << table.output;
+  EXPECT_EQ(lines[0], "| algo | N = 10 | N = 20 |");
+  for (const auto& [row, algo] : {std::pair{2, "qhd"}, std::pair{3, "bqhd"}}) {
+    const auto cells = cells_of(lines[static_cast<std::size_t>(row)]);
+    ASSERT_EQ(cells.size(), 3U) << lines[static_cast<std::size_t>(row)];
+    EXPECT_EQ(cells[0], algo);
+    for (std::size_t n = 1; n < cells.size(); ++n) EXPECT_THAT(cells[n], HasSubstr(" of 2"));
+  }
+}
+
+TEST_F(DocTables, EpisodeCountsCountEveryEpisodeOfEveryTrial) {
+  run_experiment("chain --algos qhd --envs Chain-10");
+  const auto table = script("episode_counts.py", "--min-return 0");
+  ASSERT_EQ(table.exit_code, 0) << table.output;
+  const auto lines = lines_of(table.output);
+  ASSERT_EQ(lines.size(), 3U) << table.output;
+  const auto cells = cells_of(lines[2]);
+  ASSERT_EQ(cells.size(), 7U);
+  EXPECT_EQ(cells[2], "Chain-10");
+  // Every return is >= 0 on the chain: 2 seeds x 3 episodes, each one of N + 8 = 18 steps.
+  EXPECT_EQ(cells[3], "6 of 6");
+  EXPECT_EQ(cells[5], "18");
+}
+
+TEST_F(DocTables, ScriptsNameWhatIsMissingAndFail) {
+  fs::create_directories(dir_ / "experiment");
+  const auto table = script("experiment_table.py", "--by-size");
+  EXPECT_NE(table.exit_code, 0);
+  EXPECT_THAT(table.output, HasSubstr("usage: experiment_table.py DIR [--by-length]"));
+  const auto counts = script("episode_counts.py", "");
+  EXPECT_NE(counts.exit_code, 0);
+  EXPECT_THAT(counts.output, HasSubstr("no finished trials under trials/"));
+}
+
+}  // namespace
+}  // namespace hdrl
