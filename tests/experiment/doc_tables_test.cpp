@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../support/command.hpp"
+#include "../support/lines.hpp"
 #include "../support/scratch_directory.hpp"
 
 namespace hdrl {
@@ -20,15 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
+using testing::lines_of;
 using testing::run_command;
 using testing::run_hdrl;
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
 
 // A Markdown table row's cells, without the outer bars.
 std::vector<std::string> cells_of(const std::string& row) {
@@ -57,15 +52,20 @@ class DocTables : public testing::ScratchDirectoryTest {
     return run_command(fmt::format("'{}' '{}/scripts/{}' '{}' {}", HDRL_PYTHON, HDRL_SOURCE_DIR,
                                    name, (dir_ / "experiment").string(), arguments));
   }
+
+  // The script's table, line by line; none if it failed.
+  std::vector<std::string> table(const std::string& name, const std::string& arguments) const {
+    const auto result = script(name, arguments);
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    return result.exit_code == 0 ? lines_of(result.output) : std::vector<std::string>{};
+  }
 };
 
 TEST_F(DocTables, ExperimentTableHasARowPerGroupWithTheFinalReturnOfEverySeed) {
   run_experiment("fig8a");
-  const auto table = script("experiment_table.py", "");
-  ASSERT_EQ(table.exit_code, 0) << table.output;
-  const auto lines = lines_of(table.output);
+  const auto lines = table("experiment_table.py", "");
   const nlohmann::json groups = aggregate()["groups"];
-  ASSERT_EQ(lines.size(), 2 + groups.size()) << table.output;
+  ASSERT_EQ(lines.size(), 2 + groups.size());
   EXPECT_THAT(lines[0], StartsWith("| variant | algo | env | seeds | final return"));
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const auto cells = cells_of(lines[2 + g]);
@@ -82,10 +82,8 @@ TEST_F(DocTables, ExperimentTableHasARowPerGroupWithTheFinalReturnOfEverySeed) {
 
 TEST_F(DocTables, ExperimentTableByLengthHasAColumnPerChainLengthAndARowPerAlgorithm) {
   run_experiment("chain --algos qhd,bqhd");
-  const auto table = script("experiment_table.py", "--by-length");
-  ASSERT_EQ(table.exit_code, 0) << table.output;
-  const auto lines = lines_of(table.output);
-  ASSERT_EQ(lines.size(), 4U) << table.output;
+  const auto lines = table("experiment_table.py", "--by-length");
+  ASSERT_EQ(lines.size(), 4U);
   EXPECT_EQ(lines[0], "| algo | N = 10 | N = 20 |");
   for (const auto& [row, algo] : {std::pair{2, "qhd"}, std::pair{3, "bqhd"}}) {
     const auto cells = cells_of(lines[static_cast<std::size_t>(row)]);
@@ -97,10 +95,8 @@ TEST_F(DocTables, ExperimentTableByLengthHasAColumnPerChainLengthAndARowPerAlgor
 
 TEST_F(DocTables, EpisodeCountsCountEveryEpisodeOfEveryTrial) {
   run_experiment("chain --algos qhd --envs Chain-10");
-  const auto table = script("episode_counts.py", "--min-return 0");
-  ASSERT_EQ(table.exit_code, 0) << table.output;
-  const auto lines = lines_of(table.output);
-  ASSERT_EQ(lines.size(), 3U) << table.output;
+  const auto lines = table("episode_counts.py", "--min-return 0");
+  ASSERT_EQ(lines.size(), 3U);
   const auto cells = cells_of(lines[2]);
   ASSERT_EQ(cells.size(), 7U);
   EXPECT_EQ(cells[2], "Chain-10");
@@ -111,9 +107,9 @@ TEST_F(DocTables, EpisodeCountsCountEveryEpisodeOfEveryTrial) {
 
 TEST_F(DocTables, ScriptsNameWhatIsMissingAndFail) {
   fs::create_directories(dir_ / "experiment");
-  const auto table = script("experiment_table.py", "--by-size");
-  EXPECT_NE(table.exit_code, 0);
-  EXPECT_THAT(table.output, HasSubstr("usage: experiment_table.py DIR [--by-length]"));
+  const auto usage = script("experiment_table.py", "--by-size");
+  EXPECT_NE(usage.exit_code, 0);
+  EXPECT_THAT(usage.output, HasSubstr("usage: experiment_table.py DIR [--by-length]"));
   const auto counts = script("episode_counts.py", "");
   EXPECT_NE(counts.exit_code, 0);
   EXPECT_THAT(counts.output, HasSubstr("no finished trials under trials/"));

@@ -9,10 +9,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 #include <tuple>
 
 #include "../support/command.hpp"
+#include "../support/lines.hpp"
 #include "../support/scratch_directory.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/experiment/experiment_spec.hpp"
@@ -22,16 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using testing::lines_of;
 using testing::run_hdrl;
 
 const fs::path kExperiments = fs::path(HDRL_SOURCE_DIR) / "experiments";
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
 
 class ExperimentDirectory : public testing::ScratchDirectoryTest {
  protected:
