@@ -1,0 +1,21 @@
+# Cross-compiles for 64-bit Arm Linux with Debian's cross toolchain (crossbuild-essential-arm64)
+# against the arm64 libraries of Debian's multiarch layout (NAME:arm64 packages), and runs the
+# results (try_run, gtest_discover_tests, ctest) under qemu user-mode emulation (qemu-user).
+set(CMAKE_SYSTEM_NAME Linux)
+set(CMAKE_SYSTEM_PROCESSOR aarch64)
+set(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)
+set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
+set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
+
+# Libraries, headers and CMake package files come from the cross toolchain's own tree and from
+# /usr, where multiarch keeps arm64 libraries in lib/aarch64-linux-gnu and the headers (shared
+# by every architecture) in include; never from elsewhere, such as /usr/local, where a library
+# is most likely built for the host. Programs (python3, the emulator) are the host's.
+set(CMAKE_FIND_ROOT_PATH /usr/aarch64-linux-gnu /usr)
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
+
+# -L: the dynamic loader and the C and C++ runtimes the cross compiler linked against.
+set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64 -L /usr/aarch64-linux-gnu)
