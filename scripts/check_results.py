@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""Reruns a few trials of a committed experiment and checks that every result but the times
+is what docs/results holds, to the last bit: the check that a change of the code kept
+behaviour. Each TRIAL is EXPERIMENT:VARIANT:ALGO:ENV:SEED (VARIANT "default" for an
+experiment without variants). The trial runs through `hdrl experiment`, on a copy of the
+experiment's file cut down to that variant, so it is the same trial as the committed one.
+
+usage: check_results.py HDRL_BINARY TRIAL [TRIAL ...]
+exit status: 0 if every trial matches, 1 otherwise.
+"""
+
+import json
+import subprocess
+import sys
+import tempfile
+import tomllib
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+# Metrics that measure the machine rather than the learning.
+TIMES = {"wall_seconds", "us_per_step", "speedup", "seconds_per_episode"}
+
+
+def experiment_file_with_one_variant(name, variant, directory):
+    text = (ROOT / "experiments" / f"{name}.toml").read_text()
+    spec = tomllib.loads(text)
+    if variant == "default":
+        if "variants" in spec:
+            sys.exit(f"{name} has variants: name one")
+        (directory / f"{name}.toml").write_text(text)
+        return
+    kept = [v for v in spec.get("variants", []) if v["name"] == variant]
+    if not kept:
+        sys.exit(f"{name} has no variant '{variant}'")
+    # The baseline variant of a speed-up ratio is kept too, so that the ratio exists.
+    baseline = spec.get("baseline")
+    kept += [v for v in spec["variants"] if v["name"] == baseline and v["name"] != variant]
+    head = text.split("[[variants]]")[0]
+    variants = "".join("\n[[variants]]\n" + "".join(f"{key} = {json.dumps(value)}\n"
+                                                    for key, value in v.items())
+                       for v in kept)
+    quick = text[text.index("[quick]"):] if "[quick]" in text else ""
+    (directory / f"{name}.toml").write_text(head.replace(quick, "") + variants + "\n" + quick)
+
+
+def committed_values(name, variant, algo, env, seed):
+    aggregate = json.loads((ROOT / "docs" / "results" / name / "aggregate.json").read_text())
+    for group in aggregate["groups"]:
+        if (group["variant"], group["algo"], group["env"]) == (variant, algo, env):
+            index = group["seeds"].index(seed)
+            return {metric: spread["values"][index] for metric, spread in group["metrics"].items()}
+    sys.exit(f"docs/results/{name} holds no group {variant} {algo} {env}")
+
+
+def rerun_values(binary, name, variant, algo, env, seed):
+    with tempfile.TemporaryDirectory() as scratch:
+        scratch = Path(scratch)
+        experiment_file_with_one_variant(name, variant, scratch)
+        subprocess.run([binary, "experiment", name, "--experiments", str(scratch), "--seeds",
+                        str(seed + 1), "--algos", algo, "--envs", env, "--jobs", "1", "--no-plot",
+                        "--out", str(scratch / "out")], check=True, stdout=subprocess.DEVNULL)
+        aggregate = json.loads((scratch / "out" / "aggregate.json").read_text())
+    for group in aggregate["groups"]:
+        if group["variant"] == variant:
+            return {metric: spread["values"][seed] for metric, spread in group["metrics"].items()}
+    sys.exit(f"the rerun of {name} produced no group {variant}")
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    binary, trials = sys.argv[1], sys.argv[2:]
+    mismatches = 0
+    for trial in trials:
+        name, variant, algo, env, seed = trial.split(":")
+        committed = committed_values(name, variant, algo, env, int(seed))
+        rerun = rerun_values(binary, name, variant, algo, env, int(seed))
+        differing = [m for m in committed if m not in TIMES and committed[m] != rerun.get(m)]
+        compared = len([m for m in committed if m not in TIMES])
+        if differing:
+            mismatches += 1
+            details = ", ".join(f"{m}: {committed[m]} committed, {rerun.get(m)} now"
+                                for m in differing)
+            print(f"DIFFERS {trial}: {details}")
+        else:
+            print(f"same    {trial}: {compared} results identical")
+    print(f"{len(trials) - mismatches} of {len(trials)} trials identical")
+    sys.exit(1 if mismatches else 0)
+
+
+if __name__ == "__main__":
+    main()
