@@ -43,12 +43,26 @@ def experiment_file_with_one_variant(name, variant, directory):
     (directory / f"{name}.toml").write_text(head.replace(quick, "") + variants + "\n" + quick)
 
 
+def values_of_seed(group, seed):
+    """One seed's value of every metric of an aggregate's group. A metric with fewer values than
+    the group has seeds (solved_episode) holds them for the solved seeds alone."""
+    index = group["seeds"].index(seed)
+    solved = [s for s, flag in zip(group["seeds"], group["metrics"].get("solved", {}).get(
+        "values", [])) if flag == 1.0]
+    values = {}
+    for metric, spread in group["metrics"].items():
+        if len(spread["values"]) == len(group["seeds"]):
+            values[metric] = spread["values"][index]
+        elif seed in solved:
+            values[metric] = spread["values"][solved.index(seed)]
+    return values
+
+
 def committed_values(name, variant, algo, env, seed):
     aggregate = json.loads((ROOT / "docs" / "results" / name / "aggregate.json").read_text())
     for group in aggregate["groups"]:
         if (group["variant"], group["algo"], group["env"]) == (variant, algo, env):
-            index = group["seeds"].index(seed)
-            return {metric: spread["values"][index] for metric, spread in group["metrics"].items()}
+            return values_of_seed(group, seed)
     sys.exit(f"docs/results/{name} holds no group {variant} {algo} {env}")
 
 
@@ -62,7 +76,7 @@ def rerun_values(binary, name, variant, algo, env, seed):
         aggregate = json.loads((scratch / "out" / "aggregate.json").read_text())
     for group in aggregate["groups"]:
         if group["variant"] == variant:
-            return {metric: spread["values"][seed] for metric, spread in group["metrics"].items()}
+            return values_of_seed(group, seed)
     sys.exit(f"the rerun of {name} produced no group {variant}")
 
 
@@ -75,8 +89,9 @@ def main():
         name, variant, algo, env, seed = trial.split(":")
         committed = committed_values(name, variant, algo, env, int(seed))
         rerun = rerun_values(binary, name, variant, algo, env, int(seed))
-        differing = [m for m in committed if m not in TIMES and committed[m] != rerun.get(m)]
-        compared = len([m for m in committed if m not in TIMES])
+        metrics = (committed.keys() | rerun.keys()) - TIMES
+        differing = sorted(m for m in metrics if committed.get(m) != rerun.get(m))
+        compared = len(metrics)
         if differing:
             mismatches += 1
             details = ", ".join(f"{m}: {committed[m]} committed, {rerun.get(m)} now"
