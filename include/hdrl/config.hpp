@@ -34,9 +34,9 @@ struct Config {
   int epsilon_decay = 10000;
   double epsilon_min = 0.0;
   std::vector<double> obs_scale;            // empty: observations are encoded as they are
-  std::vector<int> hidden_sizes{128, 256};  // the DQNs' hidden layers (spec section 5)
+  std::vector<int> hidden_sizes{128, 256};  // the DQNs' hidden layers (docs/method.md §6)
   int threads = 1;                          // the DQNs' LibTorch threads
-  // The HDC agent's edge optimisations (spec section 4, the paper's Table 1), each a switch for
+  // The HDC agent's edge optimisations (docs/method.md §5, the paper's Table 1), each a switch for
   // the ablation; the defaults are the optimised agent.
   bool pre_encode = false;
   bool batch_encode = true;
@@ -67,9 +67,9 @@ struct ConfigKey {
 
 const std::vector<ConfigKey>& config_keys();
 
-// The HDC algorithms and their presets over the defaults (spec sections 2, 3 and 8).
+// The HDC algorithms and their presets over the defaults (docs/method.md §3, §4, §9).
 const std::vector<std::string_view>& hdc_algorithms();
-// The DQN baselines (spec section 5); only a build with LibTorch can run them.
+// The DQN baselines (docs/method.md §6); only a build with LibTorch can run them.
 const std::vector<std::string_view>& dqn_algorithms();
 // Every name --algo accepts, HDC first, for help texts and errors.
 const std::vector<std::string_view>& all_algorithms();

@@ -291,7 +291,7 @@ const std::vector<std::string_view>& all_algorithms() {
 Config preset_for(std::string_view algorithm) {
   Config config;
   if (algorithm == "qhd") {
-    // Spec section 2: one zero-initialised model without prior, acting epsilon-greedy.
+    // docs/method.md §3: one zero-initialised model without prior, acting epsilon-greedy.
     config.dim = 6000;
     config.ensemble_size = 1;
     config.prior_scale = 0.0;
@@ -303,7 +303,7 @@ Config preset_for(std::string_view algorithm) {
   } else if (algorithm == "bqhd") {
     config.resample = "episode";
   } else if (algorithm == "ddqn" || algorithm == "tdqn" || algorithm == "bdqn") {
-    // Spec sections 5 and 8. DQN lr / batch / buffer 1e-3 / 64 / 1e5: proposed (common DQN
+    // docs/method.md §6, §9. DQN lr / batch / buffer 1e-3 / 64 / 1e5: proposed (common DQN
     // practice); the target copy every 100 steps as for the HDC agents; hidden_sizes 128, 256
     // from the paper. No prior network, so that the paper's BDQN is what runs.
     config.learning_rate = 1e-3;

@@ -23,7 +23,7 @@ struct Registration {
   Factory make;
 };
 
-// Acrobot-sparse's reward on reaching the goal (algorithms spec, section 6).
+// Acrobot-sparse's reward on reaching the goal (docs/method.md §7).
 constexpr double kSparseGoalReward = 100.0;
 
 // One line per environment. A new environment adds its factory to factories.hpp and a line here.

@@ -12,7 +12,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-TEST(DdqnConfig, PresetFollowsSpecSection8) {
+TEST(DdqnConfig, PresetHasTheDefaultsOfTheMethodsKeyTable) {
   const Config ddqn = preset_for("ddqn");
   EXPECT_EQ(ddqn.ensemble_size, 1);
   EXPECT_EQ(ddqn.learning_rate, 1e-3);

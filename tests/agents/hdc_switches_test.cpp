@@ -1,4 +1,4 @@
-// Table 1's switches (spec section 4). pre_encode, batch_encode and stacked change how fast the
+// Table 1's switches (docs/method.md §5). pre_encode, batch_encode and stacked change how fast the
 // agent runs, never what it learns; mask_draw = episode changes which transitions each sub-model
 // trains on, in a way that can be read off the replay buffer.
 

@@ -60,7 +60,7 @@ Ending run_until_done(Env& env, Observation observation, Choose choose, int max_
 }
 
 TEST(LunarLander, SeedZerosTerrainStartsWithNumpysFirstThreeDraws) {
-  // PCG64(SeedSequence(0))'s first raw outputs (classic control spec, section 0).
+  // PCG64(SeedSequence(0))'s first raw outputs, as numpy gives them (tests/core/rng_test.cpp).
   LunarLander env;
   env.reset(0);
   const auto& heights = env.reset_draws().heights;

@@ -1,7 +1,7 @@
 #pragma once
 
 // QHD, TQHD and BQHD as one agent: an ensemble of k HDC Q-models with fixed random priors,
-// a shared phasor encoder and one replay buffer with bootstrap masks (spec sections 2-3).
+// a shared phasor encoder and one replay buffer with bootstrap masks (docs/method.md §3-4).
 // QHD is k = 1 with no prior, a zero model and epsilon-greedy acting; TQHD re-draws the acting
 // sub-model every step, BQHD every episode. Every hyperparameter comes from the Config.
 //
@@ -14,7 +14,7 @@
 //            target_sync steps or episodes.
 //
 // The config's pre_encode, batch_encode, mask_draw and stacked switch off (or on) the paper's
-// four edge optimisations one at a time (spec section 4, Table 1) to measure what each is worth.
+// four edge optimisations one at a time (docs/method.md §5) to measure what each is worth.
 
 #include <cstdint>
 #include <span>

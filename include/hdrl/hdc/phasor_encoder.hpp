@@ -1,9 +1,9 @@
 #pragma once
 
-// FHRR phasor encoding (spec section 1): S = exp(i (Theta^T s + b)), with Theta ~ N(0, 1)^{n x D}
-// and an optional fixed phase offset b ~ U[0, 2 pi). A complex hypervector is kept as its real
+// FHRR phasor encoding (docs/method.md §2): S = exp(i (Theta^T s + b)), Theta ~ N(0, 1)^{n x D},
+// with an optional fixed phase offset b ~ U[0, 2 pi). A complex hypervector is kept as its real
 // features [cos(phi) | sin(phi)] (1 x 2D), because then Re(S . conj(W)) = [cos | sin] . [Re W | Im
-// W] and every similarity of a minibatch is one real matrix product (spec section 4).
+// W] and every similarity of a minibatch is one real matrix product (docs/method.md §5).
 
 #include <span>
 

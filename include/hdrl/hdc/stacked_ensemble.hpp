@@ -1,7 +1,7 @@
 #pragma once
 
 // k HDC sub-models x m actions, stacked in one (m*k) x 2D real matrix so that all of them are
-// evaluated and trained in the same matrix products (spec sections 3-4). Row a*k + i (see row())
+// evaluated and trained in the same matrix products (docs/method.md §4-5). Row a*k + i (see row())
 // holds [Re | Im] of sub-model i's hypervector for action a: action-major, so that the k rows of
 // one action are one block. QHD is the case k = 1 without prior.
 
@@ -52,7 +52,7 @@ class StackedEnsemble {
   // it stood before the update.
   void td_update(const EncodedBatch& batch, float learning_rate, float gamma);
   // The same update for sub-model `member` alone, in products of its own m rows: what k separate
-  // models would do (the stacking ablation of spec section 4). Updating every member this way,
+  // models would do (the stacking ablation of docs/method.md §5). Updating every member this way,
   // one after another, equals td_update() up to float rounding.
   void td_update_member(int member, const EncodedBatch& batch, float learning_rate, float gamma);
 

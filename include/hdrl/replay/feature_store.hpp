@@ -1,7 +1,7 @@
 #pragma once
 
 // Encoded states kept beside a ReplayBuffer, slot for slot, for the pre-encoding optimisation
-// (spec section 4): slot i holds the [cos | sin] features of the s and s' stored in the buffer's
+// (docs/method.md §5): slot i holds the [cos | sin] features of the s and s' stored in the buffer's
 // slot i, so that training reads hypervectors instead of re-encoding observations. The price is
 // memory: capacity x 2 states x width floats, which is why it grows only as the slots fill.
 

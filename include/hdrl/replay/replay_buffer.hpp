@@ -1,6 +1,6 @@
 #pragma once
 
-// Experience replay with bootstrap masks (spec section 3). It stores raw observations, never
+// Experience replay with bootstrap masks (docs/method.md §4). It stores raw observations, never
 // hypervectors, so memory stays small (FeatureStore keeps hypervectors beside it when asked to).
 // By default every stored transition gets its own Bernoulli(p) mask over the k sub-models, drawn
 // once when it is stored; MaskDraw::per_episode gives all transitions of an episode one mask.
@@ -16,7 +16,7 @@ namespace hdrl {
 
 // When a bootstrap mask is drawn: for every stored transition (the paper's optimisation, the
 // default) or once per episode, shared by all of its transitions (the unoptimised original,
-// spec section 4).
+// docs/method.md §5).
 enum class MaskDraw { per_transition, per_episode };
 
 struct Minibatch {

@@ -1,6 +1,6 @@
 #pragma once
 
-// DDQN, TDQN and BDQN (spec section 5) as one agent: k separate MLPs n -> 128 -> 256 -> m of one
+// DDQN, TDQN and BDQN (docs/method.md §6) as one agent: k separate MLPs n -> 128 -> 256 -> m of one
 // shape, trained together as stacked weights, and one replay buffer with bootstrap masks.
 // DDQN is k = 1 with epsilon-greedy acting; TDQN re-draws the acting network every step, BDQN
 // every episode, and both act greedily. prior_scale > 0 adds a fixed random prior network to
