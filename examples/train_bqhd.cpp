@@ -18,12 +18,12 @@ int main() {
   hdrl::HdcAgent agent(config, static_cast<int>(env->observation_space().size()),
                        env->action_space().n, kSeed);
 
-  hdrl::MovingAverage average(20);
+  hdrl::MovingAverage average(hdrl::kAverageWindow);
   hdrl::run_training(*env, agent, {.episodes = 100}, kSeed, [&](const hdrl::EpisodeRecord& e) {
     average.add(e.episode_return);
     if (e.episode % 10 == 0) {
-      std::printf("episode %lld  return %.0f  20-episode average %.1f\n", e.episode,
-                  e.episode_return, average.mean());
+      std::printf("episode %lld  return %.0f  %zu-episode average %.1f\n", e.episode,
+                  e.episode_return, hdrl::kAverageWindow, average.mean());
     }
   });
   return 0;

@@ -14,7 +14,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-WINDOW = 20
+# hdrl's kAverageWindow (include/hdrl/run/moving_average.hpp): the paper's 20-episode average.
+AVERAGE_WINDOW = 20
 
 
 def moving_average(values, window):
@@ -42,8 +43,8 @@ def plot(run_dir: Path) -> Path:
         title = f"{s['algo'].upper()} on {s['env']} (seed {s['seed']})"
     fig, ax = plt.subplots(figsize=(7, 4), dpi=120)
     ax.plot(episodes, returns, color="tab:blue", alpha=0.3, linewidth=0.8, label="return")
-    ax.plot(episodes, moving_average(returns, WINDOW), color="tab:blue", linewidth=2,
-            label=f"{WINDOW}-episode moving average")
+    ax.plot(episodes, moving_average(returns, AVERAGE_WINDOW), color="tab:blue", linewidth=2,
+            label=f"{AVERAGE_WINDOW}-episode moving average")
     ax.set_xlabel("episode")
     ax.set_ylabel("return")
     ax.set_title(title)

@@ -40,8 +40,6 @@ struct TrainArgs {
   bool overwrite = false;
 };
 
-constexpr std::size_t kAverageWindow = 20;
-
 Config build_config(const TrainArgs& args) {
   Config config = preset_for(args.algo);
   apply_task_defaults(config, args.env, args.algo);

@@ -1,7 +1,7 @@
 #pragma once
 
-// Trains an agent with its preset and CartPole's defaults until the 20-episode moving average of
-// its returns reaches 195 (the learning tests' "balances the pole"), within an episode budget.
+// Trains an agent with its preset and CartPole's defaults until the moving average of its returns
+// reaches 195 (the learning tests' "balances the pole"), within an episode budget.
 
 #include <algorithm>
 #include <cstdint>
@@ -24,8 +24,8 @@ struct CartPoleLearning {
 
 // What a failing test prints.
 inline std::ostream& operator<<(std::ostream& out, const CartPoleLearning& run) {
-  return out << "best 20-episode average " << run.best_average << " after " << run.episodes
-             << " episodes";
+  return out << "best " << kAverageWindow << "-episode average " << run.best_average << " after "
+             << run.episodes << " episodes";
 }
 
 inline CartPoleLearning learn_cartpole(const std::string& algo, std::uint64_t seed,
@@ -34,11 +34,11 @@ inline CartPoleLearning learn_cartpole(const std::string& algo, std::uint64_t se
   Config config = preset_for(algo);
   apply_task_defaults(config, "CartPole-v1", algo);
   auto agent = make_agent(algo, config, 4, 2, seed);
-  MovingAverage average(20);
+  MovingAverage average(kAverageWindow);
   CartPoleLearning run;
   const RunLimits limits{.episodes = episode_budget, .stop_when = [&](const EpisodeRecord& e) {
                            average.add(e.episode_return);
-                           if (e.episode < 20) return false;
+                           if (e.episode < static_cast<long long>(kAverageWindow)) return false;
                            run.best_average = std::max(run.best_average, average.mean());
                            if (average.mean() >= 195.0) run.solved_at = e.episode;
                            return run.solved_at > 0;

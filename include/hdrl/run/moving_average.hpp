@@ -1,11 +1,16 @@
 #pragma once
 
-// Mean of the last `window` values: the paper's 20-episode moving average of returns.
+// Mean of the last `window` values: the paper's moving average of returns.
 
+#include <cstddef>
 #include <deque>
 #include <numeric>
 
 namespace hdrl {
+
+// The paper reports returns as their mean over the last 20 episodes (docs/method.md §11). The one
+// definition: `hdrl train`, `hdrl eval` and the experiments' aggregates all average over it.
+inline constexpr std::size_t kAverageWindow = 20;
 
 class MovingAverage {
  public:
