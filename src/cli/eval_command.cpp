@@ -4,20 +4,19 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <iostream>
 #include <memory>
-#include <numeric>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "env_options.hpp"
-#include "hdrl/agents/make_policy.hpp"
 #include "hdrl/envs/lunar_lander.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"
+#include "hdrl/experiment/statistics.hpp"
+#include "hdrl/run/make_policy.hpp"
 #include "hdrl/run/moving_average.hpp"
 #include "hdrl/run/run_recorder.hpp"
 #include "hdrl/run/train_loop.hpp"
@@ -36,8 +35,6 @@ struct EvalArgs {
   std::string checkpoint;
   bool overwrite = false;
 };
-
-constexpr std::size_t kAverageWindow = 20;
 
 // How the episodes ended, which the run's EpisodeRecords do not say: it watches the policy's
 // transitions and passes everything through.
@@ -68,23 +65,6 @@ class EndingTally final : public Agent {
   Transition last_;
 };
 
-struct Spread {
-  double mean = 0.0, std = 0.0, min = 0.0, max = 0.0;
-};
-
-// The standard deviation is the population one (numpy's default), over every episode.
-Spread spread_of(const std::vector<double>& values) {
-  Spread spread;
-  const auto n = static_cast<double>(values.size());
-  spread.mean = std::accumulate(values.begin(), values.end(), 0.0) / n;
-  double squares = 0.0;
-  for (const double value : values) squares += (value - spread.mean) * (value - spread.mean);
-  spread.std = std::sqrt(squares / n);
-  spread.min = *std::min_element(values.begin(), values.end());
-  spread.max = *std::max_element(values.begin(), values.end());
-  return spread;
-}
-
 void run(const EvalArgs& args) {
   if (args.episodes <= 0) {
     throw Error(fmt::format("--episodes must be positive, got {}", args.episodes));
@@ -110,15 +90,18 @@ void run(const EvalArgs& args) {
       });
   progress.finish();
 
+  // The same spread as an experiment's over seeds: the sample standard deviation, undefined for
+  // one episode.
   const Spread spread = spread_of(returns);
+  const auto [min_return, max_return] = std::ranges::minmax(returns);
   const bool counts_landings = is_lunar_lander(args.env);
   nlohmann::json summary =
       run_summary("policy", args.policy, args.env, env_options, args.seed, totals);
   summary.update({
       {"mean_return", spread.mean},
-      {"std_return", spread.std},
-      {"min_return", spread.min},
-      {"max_return", spread.max},
+      {"std_return", spread.sd ? nlohmann::json(*spread.sd) : nlohmann::json(nullptr)},
+      {"min_return", min_return},
+      {"max_return", max_return},
       {"mean_return_last20", average.mean()},
       {"terminated", tally.terminated},
       {"truncated", tally.truncated},
@@ -128,9 +111,10 @@ void run(const EvalArgs& args) {
 
   std::cout << fmt::format(
       "{} on {} (seed {}): {} episodes, {} steps in {:.1f} s\n"
-      "return: mean {:.2f}, std {:.2f}, min {:.2f}, max {:.2f}\n",
+      "return: mean {:.2f}, std {}, min {:.2f}, max {:.2f}\n",
       args.policy, args.env, args.seed, totals.episodes, totals.total_steps, totals.wall_seconds,
-      spread.mean, spread.std, spread.min, spread.max);
+      spread.mean, spread.sd ? fmt::format("{:.2f}", *spread.sd) : std::string("n/a"), min_return,
+      max_return);
   std::cout << fmt::format("ended: {} terminated, {} truncated", tally.terminated, tally.truncated);
   if (counts_landings) {
     std::cout << fmt::format(

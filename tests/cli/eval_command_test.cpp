@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <numeric>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "../support/command.hpp"
 #include "../support/scratch_directory.hpp"
@@ -69,6 +73,30 @@ TEST_F(EvalCommand, RandomPolicyRunsOnAnyEnvironmentWithoutALandingCount) {
     EXPECT_THAT(result.output, MatchesRegex("(.|\n)*return: mean -?[0-9.]+, std [0-9.]+, min "
                                             "-?[0-9.]+, max -?[0-9.]+\n(.|\n)*"));
   }
+}
+
+TEST_F(EvalCommand, ReportsTheSampleStandardDeviationOfTheReturnsAsTheAggregatesDo) {
+  const auto result =
+      run_hdrl("eval --policy random --env CartPole-v1 --episodes 6 --seed 4 --out " + out());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::istringstream csv(read(dir_ / "run" / "episodes.csv"));
+  std::string line;
+  std::getline(csv, line);  // the header
+  std::vector<double> returns;
+  while (std::getline(csv, line)) returns.push_back(std::stod(line.substr(line.find(',') + 1)));
+  ASSERT_EQ(returns.size(), 6U);
+  const double mean = std::accumulate(returns.begin(), returns.end(), 0.0) / 6.0;
+  double squares = 0.0;
+  for (const double value : returns) squares += (value - mean) * (value - mean);
+  EXPECT_NEAR(summary()["std_return"].get<double>(), std::sqrt(squares / 5.0), 1e-9);
+}
+
+TEST_F(EvalCommand, LeavesTheSpreadOfASingleEpisodeUndefined) {
+  const auto result =
+      run_hdrl("eval --policy random --env Chain-10 --episodes 1 --seed 0 --out " + out());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(summary()["std_return"].is_null());
+  EXPECT_THAT(result.output, HasSubstr(", std n/a, "));
 }
 
 TEST_F(EvalCommand, IsBitForBitRepeatableForTheSameSeed) {
