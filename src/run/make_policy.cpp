@@ -1,4 +1,4 @@
-#include "hdrl/agents/make_policy.hpp"
+#include "hdrl/run/make_policy.hpp"
 
 #include <fmt/format.h>
 

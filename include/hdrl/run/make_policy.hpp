@@ -1,6 +1,7 @@
 #pragma once
 
-// The fixed (non-learning) policies that `hdrl eval` runs, by name.
+// The fixed (non-learning) policies that `hdrl eval` runs, by name. Which policy suits which
+// environment is decided here, in the layer that sees both: agents never see environments.
 
 #include <cstdint>
 #include <memory>
