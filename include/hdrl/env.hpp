@@ -26,11 +26,31 @@ struct DiscreteSpace {
   bool contains(int action) const { return action >= 0 && action < n; }
 };
 
+// What an environment knows about the step beyond its reward and flags. Each environment fills
+// the fields it knows and leaves the rest empty, so that a caller can tell "no" from "not known".
+struct StepInfo {
+  std::optional<bool> goal_reached{};   // the step ended in the task's goal
+  std::optional<bool> landed{};         // LunarLander: the lander came to rest on this step
+  std::optional<int> furthest_state{};  // Chain: the furthest state of the episode so far
+};
+
 struct StepResult {
   Observation observation;
   double reward = 0.0;
   bool terminated = false;  // a terminal state of the task: the value beyond it is zero
   bool truncated = false;   // cut short (time limit): the value beyond it still counts
+  StepInfo info{};
+};
+
+// The capability to overwrite an environment's state, for replays from a recorded state. Only
+// environments whose whole state fits in state() offer it.
+class StateRestorable {
+ public:
+  // Throws hdrl::Error on a wrong length or an impossible value; it does not touch step counters.
+  virtual void set_state(std::span<const double> state) = 0;
+
+ protected:
+  ~StateRestorable() = default;
 };
 
 class Env {
@@ -46,12 +66,12 @@ class Env {
   virtual const BoxSpace& observation_space() const = 0;
   virtual const DiscreteSpace& action_space() const = 0;
 
-  // The internal (float64) physical state, for replays against a reference. set_state throws
-  // hdrl::Error on a wrong length; it does not touch step counters.
+  // The internal (float64) physical state, for replays against a reference.
   virtual std::vector<double> state() const = 0;
-  virtual void set_state(std::span<const double> state) = 0;
   // The observation of the current internal state (what reset would return after set_state).
-  virtual Observation observe() const = 0;
+  virtual Observation current_observation() const = 0;
+  // This environment's StateRestorable side, or nullptr if it cannot restore a state.
+  virtual StateRestorable* restorable() { return nullptr; }
 };
 
 // Environment options as given on the command line (--env-opt key=value).

@@ -15,8 +15,8 @@
 #include "commands.hpp"
 #include "env_options.hpp"
 #include "hdrl/agents/make_policy.hpp"
-#include "hdrl/envs/lunar_lander.hpp"
 #include "hdrl/envs/registry.hpp"
+#include "hdrl/envs/wrappers.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/run/moving_average.hpp"
 #include "hdrl/run/run_recorder.hpp"
@@ -39,33 +39,26 @@ struct EvalArgs {
 
 constexpr std::size_t kAverageWindow = 20;
 
-// How the episodes ended, which the run's EpisodeRecords do not say: it watches the policy's
-// transitions and passes everything through.
-class EndingTally final : public Agent {
+// How the episodes ended, which the run's EpisodeRecords do not say: it reads each episode's last
+// step as the environment reports it and passes everything through.
+class EndingTally final : public EnvWrapper {
  public:
-  explicit EndingTally(Agent& policy) : policy_(policy) {}
+  using EnvWrapper::EnvWrapper;
 
-  void on_episode_start() override { policy_.on_episode_start(); }
-  int act(std::span<const float> observation) override { return policy_.act(observation); }
-  void observe(const Transition& transition) override {
-    policy_.observe(transition);
-    last_ = transition;
-  }
-  void on_episode_end() override {
-    policy_.on_episode_end();
-    terminated += last_.terminated ? 1 : 0;
-    truncated += last_.truncated ? 1 : 0;
-    at_rest += last_.terminated && last_.reward == kLunarLanderAtRestReward ? 1 : 0;
+  StepResult step(int action) override {
+    StepResult result = EnvWrapper::step(action);
+    if (result.terminated || result.truncated) {
+      terminated += result.terminated ? 1 : 0;
+      truncated += result.truncated ? 1 : 0;
+      if (result.info.landed) landed = landed.value_or(0) + (*result.info.landed ? 1 : 0);
+    }
+    return result;
   }
 
   long long terminated = 0;
   long long truncated = 0;  // an episode can be both, if it ends on its last allowed step
-  // Episodes whose last step paid LunarLander's at-rest reward: the landings.
-  long long at_rest = 0;
-
- private:
-  Agent& policy_;
-  Transition last_;
+  // The episodes that ended with the lander at rest; none for an environment without a lander.
+  std::optional<long long> landed;
 };
 
 struct Spread {
@@ -90,17 +83,16 @@ void run(const EvalArgs& args) {
     throw Error(fmt::format("--episodes must be positive, got {}", args.episodes));
   }
   const EnvOptions env_options = parse_env_options(args.env_opts);
-  std::unique_ptr<Env> env = make_env(args.env, env_options);
+  EndingTally env(make_env(args.env, env_options));
   std::unique_ptr<Agent> policy =
-      make_policy(args.policy, args.env, env->action_space().n, args.seed);
-  EndingTally tally(*policy);
+      make_policy(args.policy, args.env, env.action_space().n, args.seed);
 
   RunRecorder recorder(args.out, args.overwrite);
   MovingAverage average(kAverageWindow);
   std::vector<double> returns;
   ProgressLine progress;
   const RunTotals totals = run_training(
-      *env, tally, {.episodes = args.episodes}, args.seed, [&](const EpisodeRecord& episode) {
+      env, *policy, {.episodes = args.episodes}, args.seed, [&](const EpisodeRecord& episode) {
         recorder.record(episode);
         average.add(episode.episode_return);
         returns.push_back(episode.episode_return);
@@ -111,7 +103,6 @@ void run(const EvalArgs& args) {
   progress.finish();
 
   const Spread spread = spread_of(returns);
-  const bool counts_landings = is_lunar_lander(args.env);
   nlohmann::json summary =
       run_summary("policy", args.policy, args.env, env_options, args.seed, totals);
   summary.update({
@@ -120,10 +111,10 @@ void run(const EvalArgs& args) {
       {"min_return", spread.min},
       {"max_return", spread.max},
       {"mean_return_last20", average.mean()},
-      {"terminated", tally.terminated},
-      {"truncated", tally.truncated},
+      {"terminated", env.terminated},
+      {"truncated", env.truncated},
   });
-  if (counts_landings) summary["landed"] = tally.at_rest;
+  if (env.landed) summary["landed"] = *env.landed;
   recorder.write_summary(summary);
 
   std::cout << fmt::format(
@@ -131,11 +122,11 @@ void run(const EvalArgs& args) {
       "return: mean {:.2f}, std {:.2f}, min {:.2f}, max {:.2f}\n",
       args.policy, args.env, args.seed, totals.episodes, totals.total_steps, totals.wall_seconds,
       spread.mean, spread.std, spread.min, spread.max);
-  std::cout << fmt::format("ended: {} terminated, {} truncated", tally.terminated, tally.truncated);
-  if (counts_landings) {
+  std::cout << fmt::format("ended: {} terminated, {} truncated", env.terminated, env.truncated);
+  if (env.landed) {
     std::cout << fmt::format(
-        "; landed (came to rest) in {} of {} ({:.0f}%)", tally.at_rest, totals.episodes,
-        100.0 * static_cast<double>(tally.at_rest) / static_cast<double>(totals.episodes));
+        "; landed (came to rest) in {} of {} ({:.0f}%)", *env.landed, totals.episodes,
+        100.0 * static_cast<double>(*env.landed) / static_cast<double>(totals.episodes));
   }
   std::cout << fmt::format("\nwrote {}/episodes.csv and {}/summary.json\n", args.out, args.out);
 }

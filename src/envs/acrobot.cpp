@@ -106,7 +106,7 @@ Observation Acrobot::reset(std::optional<std::uint64_t> seed) {
   Pcg64& rng = envs_detail::reset_generator(rng_, seed);
   // Gymnasium casts the drawn state to float32; it becomes float64 again at the first step.
   for (double& value : state_) value = static_cast<float>(rng.uniform(-0.1, 0.1));
-  return observe();
+  return current_observation();
 }
 
 StepResult Acrobot::step(int action) {
@@ -119,7 +119,8 @@ StepResult Acrobot::step(int action) {
   state_[2] = std::min(std::max(next[2], -kMaxVel1), kMaxVel1);
   state_[3] = std::min(std::max(next[3], -kMaxVel2), kMaxVel2);
   const bool terminated = -std::cos(state_[0]) - std::cos(state_[1] + state_[0]) > 1.0;
-  return {observe(), terminated ? 0.0 : -1.0, terminated, false};
+  const StepInfo info{.goal_reached = terminated};
+  return {current_observation(), terminated ? 0.0 : -1.0, terminated, false, info};
 }
 
 std::vector<double> Acrobot::state() const { return {state_.begin(), state_.end()}; }
@@ -129,7 +130,7 @@ void Acrobot::set_state(std::span<const double> state) {
   std::copy(state.begin(), state.end(), state_.begin());
 }
 
-Observation Acrobot::observe() const {
+Observation Acrobot::current_observation() const {
   return {static_cast<float>(std::cos(state_[0])), static_cast<float>(std::sin(state_[0])),
           static_cast<float>(std::cos(state_[1])), static_cast<float>(std::sin(state_[1])),
           static_cast<float>(state_[2]),           static_cast<float>(state_[3])};

@@ -43,7 +43,7 @@ Observation CartPole::reset(std::optional<std::uint64_t> seed) {
   theta_ = rng.uniform(-0.05, 0.05);
   theta_dot_ = rng.uniform(-0.05, 0.05);
   terminated_before_ = false;
-  return observe();
+  return current_observation();
 }
 
 StepResult CartPole::step(int action) {
@@ -86,7 +86,7 @@ StepResult CartPole::step(int action) {
     // Stepping on after the episode ended is undefined in Gymnasium; it pays this and goes on.
     reward = sutton_barto ? -1.0 : 0.0;
   }
-  return {observe(), reward, terminated, false};
+  return {current_observation(), reward, terminated, false};
 }
 
 std::vector<double> CartPole::state() const { return {x_, x_dot_, theta_, theta_dot_}; }
@@ -99,7 +99,7 @@ void CartPole::set_state(std::span<const double> state) {
   theta_dot_ = state[3];
 }
 
-Observation CartPole::observe() const {
+Observation CartPole::current_observation() const {
   return {static_cast<float>(x_), static_cast<float>(x_dot_), static_cast<float>(theta_),
           static_cast<float>(theta_dot_)};
 }

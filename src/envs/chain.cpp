@@ -28,7 +28,8 @@ Chain::Chain(int n) : n_(n) {
 
 Observation Chain::reset(std::optional<std::uint64_t> /*seed*/) {
   index_ = kStart;
-  return observe();
+  furthest_ = kStart;
+  return current_observation();
 }
 
 StepResult Chain::step(int action) {
@@ -41,7 +42,9 @@ StepResult Chain::step(int action) {
     if (index_ == n_) reward = kRightEndReward;
     index_ = std::min(index_ + 1, n_);
   }
-  return {observe(), reward, false, false};
+  furthest_ = std::max(furthest_, index_);
+  const StepInfo info{.goal_reached = index_ == n_, .furthest_state = furthest_};
+  return {current_observation(), reward, false, false, info};
 }
 
 std::vector<double> Chain::state() const { return {static_cast<double>(index_)}; }
@@ -54,9 +57,10 @@ void Chain::set_state(std::span<const double> state) {
     throw Error(fmt::format("{}'s state is an index in 1..{}, got {}", name, n_, index));
   }
   index_ = static_cast<int>(index);
+  furthest_ = index_;
 }
 
-Observation Chain::observe() const {
+Observation Chain::current_observation() const {
   Observation thermometer(static_cast<std::size_t>(n_), 0.0F);
   std::fill_n(thermometer.begin(), index_, 1.0F);
   return thermometer;

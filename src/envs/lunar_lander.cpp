@@ -192,7 +192,7 @@ StepResult LunarLander::advance(int action) {
   }
   if (config_.reward == LunarLanderConfig::Reward::sparse)
     reward = at_rest ? kLunarLanderAtRestReward : 0.0;
-  return {episode.observation, reward, terminated, false};
+  return {episode.observation, reward, terminated, false, {.landed = at_rest}};
 }
 
 std::vector<double> LunarLander::state() const {
@@ -209,15 +209,8 @@ std::vector<double> LunarLander::state() const {
           world.leg_contact(1) ? 1.0 : 0.0};
 }
 
-void LunarLander::set_state(std::span<const double> /*state*/) {
-  throw Error(fmt::format(
-      "{}: set_state is not supported: a Box2D world's contacts, joint impulses and sleep "
-      "timers are not in the state vector; reproduce an episode from its seed instead",
-      name_));
-}
-
-Observation LunarLander::observe() const {
-  require_episode("observe");
+Observation LunarLander::current_observation() const {
+  require_episode("current_observation");
   return episode_->observation;
 }
 

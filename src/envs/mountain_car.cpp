@@ -30,7 +30,7 @@ Observation MountainCar::reset(std::optional<std::uint64_t> seed) {
   Pcg64& rng = envs_detail::reset_generator(rng_, seed);
   position_ = rng.uniform(-0.6, -0.4);
   velocity_ = 0.0;
-  return observe();
+  return current_observation();
 }
 
 StepResult MountainCar::step(int action) {
@@ -43,7 +43,7 @@ StepResult MountainCar::step(int action) {
   // The car stops dead against the left wall.
   if (position_ == kMinPosition && velocity_ < 0) velocity_ = 0.0;
   const bool terminated = position_ >= kGoalPosition && velocity_ >= config_.goal_velocity;
-  return {observe(), -1.0, terminated, false};
+  return {current_observation(), -1.0, terminated, false, {.goal_reached = terminated}};
 }
 
 std::vector<double> MountainCar::state() const { return {position_, velocity_}; }
@@ -54,7 +54,7 @@ void MountainCar::set_state(std::span<const double> state) {
   velocity_ = state[1];
 }
 
-Observation MountainCar::observe() const {
+Observation MountainCar::current_observation() const {
   return {static_cast<float>(position_), static_cast<float>(velocity_)};
 }
 

@@ -114,8 +114,15 @@ std::string roll_out(Env& env, const std::string& env_name, const json& episode)
 
   Observation observation = env.reset(seed);
   if (const auto initial = episode.find("initial_state"); initial != episode.end()) {
-    env.set_state(read_initial_state(*initial, env_name, env.state().size()));
-    observation = env.observe();
+    StateRestorable* restorable = env.restorable();
+    if (!restorable) {
+      throw Error(
+          fmt::format("{} cannot restore a state, so initial_state is not accepted; "
+                      "replay the episode from its seed alone",
+                      env_name));
+    }
+    restorable->set_state(read_initial_state(*initial, env_name, env.state().size()));
+    observation = env.current_observation();
   }
 
   std::string out = "{\"initial_state\":";

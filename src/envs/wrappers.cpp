@@ -17,8 +17,8 @@ StepResult EnvWrapper::step(int action) { return inner_->step(action); }
 const BoxSpace& EnvWrapper::observation_space() const { return inner_->observation_space(); }
 const DiscreteSpace& EnvWrapper::action_space() const { return inner_->action_space(); }
 std::vector<double> EnvWrapper::state() const { return inner_->state(); }
-void EnvWrapper::set_state(std::span<const double> state) { inner_->set_state(state); }
-Observation EnvWrapper::observe() const { return inner_->observe(); }
+Observation EnvWrapper::current_observation() const { return inner_->current_observation(); }
+StateRestorable* EnvWrapper::restorable() { return inner_->restorable(); }
 
 TimeLimit::TimeLimit(std::unique_ptr<Env> inner, int max_steps)
     : EnvWrapper(std::move(inner)), max_steps_(max_steps) {

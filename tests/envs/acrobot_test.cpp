@@ -37,7 +37,7 @@ TEST(Acrobot, ResetStateIsRoundedToFloat32WithinPointOne) {
 TEST(Acrobot, ObservesCosinesAndSinesOfTheAnglesAndTheVelocities) {
   Acrobot env;
   env.set_state(std::vector<double>{0.5, -1.0, 2.0, -3.0});
-  EXPECT_EQ(env.observe(),
+  EXPECT_EQ(env.current_observation(),
             (Observation{static_cast<float>(std::cos(0.5)), static_cast<float>(std::sin(0.5)),
                          static_cast<float>(std::cos(-1.0)), static_cast<float>(std::sin(-1.0)),
                          2.0F, -3.0F}));
@@ -74,6 +74,14 @@ TEST(Acrobot, PaysMinusOnePerStepAndZeroWhenTheTipIsAboveTheBar) {
   EXPECT_EQ(upright.reward, 0.0);
 }
 
+TEST(Acrobot, InfoCallsTheTerminatingStepTheGoal) {
+  Acrobot env;
+  env.set_state(std::vector<double>{0.0, 0.0, 0.0, 0.0});
+  EXPECT_EQ(env.step(1).info.goal_reached, false);
+  env.set_state(std::vector<double>{kPi, 0.0, 0.0, 0.0});
+  EXPECT_EQ(env.step(1).info.goal_reached, true);
+}
+
 TEST(Acrobot, NipsDynamicsDropTheBookEquationsVelocityTerm) {
   const std::vector<double> swinging{0.3, 0.2, 2.0, -1.0};
   Acrobot book;
@@ -85,7 +93,7 @@ TEST(Acrobot, NipsDynamicsDropTheBookEquationsVelocityTerm) {
   EXPECT_NE(book.state(), nips.state());
   const auto from_option = make_env("Acrobot-v1", {{"book_or_nips", "nips"}});
   from_option->reset(0);
-  from_option->set_state(swinging);
+  from_option->restorable()->set_state(swinging);
   from_option->step(2);
   EXPECT_EQ(from_option->state(), nips.state());
 }

@@ -30,7 +30,8 @@ TEST(CartPole, ObservationIsTheFloat32CastOfTheFloat64State) {
   const std::vector<double> state{0.1, -0.2, 0.03, 1.0 / 3.0};
   env.set_state(state);
   EXPECT_EQ(env.state(), state);
-  EXPECT_EQ(env.observe(), (Observation{0.1F, -0.2F, 0.03F, static_cast<float>(1.0 / 3.0)}));
+  EXPECT_EQ(env.current_observation(),
+            (Observation{0.1F, -0.2F, 0.03F, static_cast<float>(1.0 / 3.0)}));
 }
 
 TEST(CartPole, TerminationTestsTheFloat64StateNotTheObservation) {
@@ -62,6 +63,13 @@ TEST(CartPole, PaysOneOnEveryStepIncludingTheTerminatingOneThenZero) {
   const StepResult beyond = env.step(1);
   EXPECT_TRUE(beyond.terminated);
   EXPECT_EQ(beyond.reward, 0.0);
+}
+
+TEST(CartPole, FillsNoInfoBecauseItsFlagsSayEverything) {
+  CartPole env;
+  env.reset(0);
+  const StepInfo info = env.step(1).info;
+  EXPECT_FALSE(info.goal_reached || info.landed || info.furthest_state);
 }
 
 TEST(CartPole, SuttonBartoRewardPaysZeroThenMinusOneOnTermination) {
@@ -132,7 +140,7 @@ TEST(CartPoleOptions, AnyIntegratorButEulerIsSemiImplicitExceptAnEmptyValue) {
   const auto euler = make_env("CartPole-v1", {{"kinematics_integrator", "euler"}});
   for (Env* env : {semi.get(), other.get(), euler.get()}) {
     env->reset(0);
-    env->set_state(std::vector<double>{0.5, 0.0, 0.0, 0.0});
+    env->restorable()->set_state(std::vector<double>{0.5, 0.0, 0.0, 0.0});
     env->step(1);
   }
   EXPECT_GT(semi->state()[0], 0.5);

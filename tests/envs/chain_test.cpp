@@ -58,6 +58,24 @@ TEST(Chain, OnlyMovingRightInTheLastStatePays) {
   EXPECT_EQ(env.step(0).reward, 0.0);
 }
 
+TEST(Chain, InfoTracksTheFurthestStateAndTheGoalAtTheRightEnd) {
+  Chain env(4);
+  env.reset();
+  const std::vector<int> actions{1, 0, 0, 1, 1, 1, 0, 1};
+  const std::vector<int> furthest{3, 3, 3, 3, 3, 4, 4, 4};
+  const std::vector<bool> at_goal{false, false, false, false, false, true, false, true};
+  for (std::size_t k = 0; k < actions.size(); ++k) {
+    SCOPED_TRACE(k);
+    const StepResult result = env.step(actions[k]);
+    EXPECT_EQ(result.info.furthest_state, furthest[k]);
+    EXPECT_EQ(result.info.goal_reached, at_goal[k]);
+  }
+  env.reset();
+  EXPECT_EQ(env.step(0).info.furthest_state, 2) << "the reset starts a new record";
+  env.set_state(std::vector<double>{1.0});
+  EXPECT_EQ(env.step(0).info.furthest_state, 1) << "so does a restored state";
+}
+
 TEST(Chain, ResetReturnsToTheStartWhateverTheSeed) {
   Chain env(6);
   env.reset(1);
@@ -70,7 +88,7 @@ TEST(Chain, ResetReturnsToTheStartWhateverTheSeed) {
 TEST(Chain, SetStateAcceptsOnlyAnIndexOfTheChain) {
   Chain env(4);
   env.set_state(std::vector<double>{4.0});
-  EXPECT_EQ(env.observe(), (Observation{1, 1, 1, 1}));
+  EXPECT_EQ(env.current_observation(), (Observation{1, 1, 1, 1}));
   EXPECT_THROW(env.set_state(std::vector<double>{0.0}), Error);
   EXPECT_THROW(env.set_state(std::vector<double>{5.0}), Error);
   EXPECT_THROW(env.set_state(std::vector<double>{2.5}), Error);

@@ -149,7 +149,7 @@ TEST(LunarLander, ObservationIsTheScaledStateRoundedToFloat32) {
     EXPECT_EQ(observation[5], static_cast<float>(20.0 * state[5] / 50.0));
     EXPECT_EQ(observation[6], static_cast<float>(state[6]));
     EXPECT_EQ(observation[7], static_cast<float>(state[7]));
-    EXPECT_EQ(env.observe(), observation);
+    EXPECT_EQ(env.current_observation(), observation);
   }
 }
 
@@ -202,6 +202,7 @@ TEST(LunarLander, DroppingWithoutThrustCrashesTheHullForMinusOneHundred) {
   const Ending ending = run_until_done(env, env.reset(0), [](const Observation&) { return kNoop; });
   EXPECT_TRUE(ending.last.terminated);
   EXPECT_EQ(ending.last.reward, -100.0);
+  EXPECT_EQ(ending.last.info.landed, false);
   EXPECT_LT(ending.steps, 200);
 }
 
@@ -226,6 +227,7 @@ TEST(LunarLander, ALandingOnBothLegsComesToRestForPlusOneHundred) {
   });
   EXPECT_TRUE(ending.last.terminated);
   EXPECT_EQ(ending.last.reward, kLunarLanderAtRestReward);
+  EXPECT_EQ(ending.last.info.landed, true);
   // At least one leg's flag: a leg resting on the vertex between two pad edges loses its flag
   // when one of its two contacts ends, as Gymnasium's listener does.
   EXPECT_GE(ending.last.observation[6] + ending.last.observation[7], 1.0F);
@@ -277,14 +279,13 @@ TEST(LunarLander, RejectsAnActionOutsideZeroToThreeWithoutDisturbingTheEpisode) 
 
 TEST(LunarLander, StateCannotBeSetAndNeedsAReset) {
   LunarLander env;
+  EXPECT_EQ(env.restorable(), nullptr);
   EXPECT_THAT([&] { env.state(); }, ThrowsMessage<Error>(HasSubstr("before the first reset")));
   EXPECT_THAT([&] { env.step(0); }, ThrowsMessage<Error>(HasSubstr("before the first reset")));
   env.reset(0);
   const std::vector<double> state = env.state();
   EXPECT_EQ(state.size(), 8U);
   EXPECT_NEAR(state[1], kH, 0.1) << "starts at the top";
-  EXPECT_THAT([&] { env.set_state(state); },
-              ThrowsMessage<Error>(AllOf(HasSubstr("LunarLander-v3"), HasSubstr("seed"))));
 }
 
 TEST(LunarLander, ObservationSpaceIsGymnasiumsWidenedBox) {
@@ -349,16 +350,21 @@ TEST(LunarLanderSparse, PaysNothingInFlightNorForACrash) {
 TEST(LunarLanderSparse, PaysOneHundredOnComingToRest) {
   const auto env = make_env("LunarLander-sparse");
   double total = 0.0;
+  int landed_steps = 0;
   Observation observation = env->reset(0);
   StepResult result;
   do {
     result = env->step(lunar_lander_heuristic_action(observation));
     total += result.reward;
+    ASSERT_TRUE(result.info.landed.has_value()) << "every step says whether it landed";
+    landed_steps += *result.info.landed ? 1 : 0;
     observation = result.observation;
   } while (!result.terminated && !result.truncated);
   EXPECT_TRUE(result.terminated);
   EXPECT_EQ(result.reward, 100.0);
   EXPECT_EQ(total, 100.0);
+  EXPECT_EQ(result.info.landed, true);
+  EXPECT_EQ(landed_steps, 1);
 }
 
 // With almost no gravity and a seed whose push is weak (but not so weak that the lander would

@@ -49,10 +49,18 @@ TEST(MountainCar, PaysMinusOneOnEveryStepIncludingTheGoal) {
   EXPECT_EQ(result.reward, -1.0);
 }
 
+TEST(MountainCar, InfoCallsReachingTheFlagTheGoal) {
+  MountainCar env;
+  env.set_state(std::vector<double>{-0.5, 0.0});
+  EXPECT_EQ(env.step(1).info.goal_reached, false);
+  env.set_state(std::vector<double>{0.49, 0.05});
+  EXPECT_EQ(env.step(2).info.goal_reached, true);
+}
+
 TEST(MountainCar, GoalVelocityOptionRequiresThatSpeedAtTheGoal) {
   const auto env = make_env("MountainCar-v0", {{"goal_velocity", "0.06"}});
   env->reset(0);
-  env->set_state(std::vector<double>{0.49, 0.05});
+  env->restorable()->set_state(std::vector<double>{0.49, 0.05});
   EXPECT_FALSE(env->step(2).terminated);
   EXPECT_THAT(
       [] {

@@ -57,7 +57,7 @@ TEST(Registry, EveryListedEnvironmentCanBeMadeWithTheListedSizes) {
 int truncation_step(Env& env, const std::vector<double>& fixed_state) {
   env.reset(0);
   for (int step = 1; step <= 100000; ++step) {
-    env.set_state(fixed_state);
+    env.restorable()->set_state(fixed_state);
     const StepResult result = env.step(1);
     if (result.terminated) throw std::runtime_error("terminated");
     if (result.truncated) return step;
@@ -77,11 +77,23 @@ TEST(Registry, EnforcesEachEnvironmentsTimeLimit) {
 TEST(Registry, AcrobotSparsePaysZeroPerStepAndOneHundredAtTheGoal) {
   const auto env = make_env("Acrobot-sparse");
   env->reset(0);
-  EXPECT_EQ(env->step(1).reward, 0.0);
-  env->set_state(std::vector<double>{std::numbers::pi, 0, 0, 0});
+  const StepResult hanging = env->step(1);
+  EXPECT_EQ(hanging.reward, 0.0);
+  EXPECT_EQ(hanging.info.goal_reached, false);
+  env->restorable()->set_state(std::vector<double>{std::numbers::pi, 0, 0, 0});
   const StepResult goal = env->step(1);
   EXPECT_TRUE(goal.terminated);
   EXPECT_EQ(goal.reward, 100.0);
+  EXPECT_EQ(goal.info.goal_reached, true);
+}
+
+TEST(Registry, EveryEnvironmentButLunarLanderCanRestoreAStateThroughItsWrappers) {
+  for (const auto& info : registered_envs()) {
+    const std::string name = info.name == "Chain-N" ? "Chain-10" : info.name;
+    SCOPED_TRACE(name);
+    const bool restorable = make_env(name)->restorable() != nullptr;
+    EXPECT_EQ(restorable, !name.starts_with("LunarLander-"));
+  }
 }
 
 TEST(Registry, VariantsTakeTheirBaseEnvironmentsOptions) {

@@ -110,6 +110,17 @@ TEST(RolloutErrors, AnInitialStateOfTheWrongLengthNamesBothLengths) {
             "line 1: initial_state has 3 values, CartPole-v1's state has 4");
 }
 
+TEST(RolloutErrors, AnInitialStateOnLunarLanderIsRefusedWithTheWayToReplayIt) {
+  const Failure failure =
+      failed_rollout("LunarLander-v3",
+                     "{\"seed\": 0, \"steps\": []}\n"
+                     "{\"seed\": 0, \"initial_state\": [0, 0, 0, 0, 0, 0, 0, 0], \"steps\": []}");
+  EXPECT_EQ(failure.message,
+            "line 2: LunarLander-v3 cannot restore a state, so initial_state is not accepted; "
+            "replay the episode from its seed alone");
+  EXPECT_THAT(failure.output, StartsWith("{\"initial_state\"")) << "line 1 stays written";
+}
+
 TEST(RolloutErrors, AnActionOutOfRangeNamesTheLineTheStepAndTheSpace) {
   EXPECT_EQ(failed_rollout("CartPole-v1", R"({"seed": 0, "steps": [{"action": 1}, {"action": 5}]})")
                 .message,

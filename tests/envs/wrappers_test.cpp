@@ -11,24 +11,27 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-// Counts its steps, pays 3 per step and terminates on step `terminal_step`.
-class CountingEnv final : public Env {
+// Counts its steps, pays 3 per step and terminates on step `terminal_step`, which its info calls
+// the goal.
+class CountingEnv final : public Env, public StateRestorable {
  public:
   explicit CountingEnv(int terminal_step) : terminal_step_(terminal_step) {}
 
   Observation reset(std::optional<std::uint64_t> /*seed*/) override {
     count_ = 0;
-    return observe();
+    return current_observation();
   }
   StepResult step(int /*action*/) override {
     ++count_;
-    return {observe(), 3.0, count_ == terminal_step_, false};
+    const bool goal = count_ == terminal_step_;
+    return {current_observation(), 3.0, goal, false, {.goal_reached = goal}};
   }
   const BoxSpace& observation_space() const override { return space_; }
   const DiscreteSpace& action_space() const override { return actions_; }
   std::vector<double> state() const override { return {static_cast<double>(count_)}; }
+  Observation current_observation() const override { return {static_cast<float>(count_)}; }
+  StateRestorable* restorable() override { return this; }
   void set_state(std::span<const double> state) override { count_ = static_cast<int>(state[0]); }
-  Observation observe() const override { return {static_cast<float>(count_)}; }
 
  private:
   int terminal_step_;
@@ -52,7 +55,7 @@ TEST(TimeLimit, CountsFromTheLastResetAndIgnoresSetState) {
   env.step(0);
   env.reset();
   EXPECT_FALSE(env.step(0).truncated);
-  env.set_state(std::vector<double>{0.0});
+  env.restorable()->set_state(std::vector<double>{0.0});
   EXPECT_TRUE(env.step(0).truncated);
   EXPECT_EQ(env.elapsed_steps(), 2);
 }
@@ -81,6 +84,16 @@ TEST(SparseReward, PaysNothingUntilTheTerminatingStepWhichPaysTheGoalReward) {
   EXPECT_EQ(goal.reward, 100.0);
 }
 
+TEST(Wrappers, CarryTheInfoOfTheStepTheyWrapThrough) {
+  TimeLimit env(std::make_unique<SparseReward>(std::make_unique<CountingEnv>(2), 7.0), 2);
+  env.reset();
+  EXPECT_EQ(env.step(0).info.goal_reached, false);
+  const StepResult last = env.step(0);
+  EXPECT_TRUE(last.truncated);
+  EXPECT_EQ(last.reward, 7.0);
+  EXPECT_EQ(last.info.goal_reached, true);
+}
+
 TEST(OrderEnforcing, StepBeforeTheFirstResetIsAnErrorNamingTheEnvironment) {
   OrderEnforcing env(std::make_unique<CountingEnv>(-1), "Counting-v0");
   EXPECT_THAT([&] { env.step(0); }, ThrowsMessage<Error>(HasSubstr("Counting-v0")));
@@ -96,8 +109,9 @@ TEST(Wrappers, ComposeAndForwardStateObservationAndSpaces) {
   EXPECT_EQ(env.step(0).reward, 0.0);
   EXPECT_EQ(env.step(0).reward, 7.0);
   EXPECT_EQ(env.state(), (std::vector<double>{2.0}));
-  env.set_state(std::vector<double>{9.0});
-  EXPECT_EQ(env.observe(), (Observation{9.0F}));
+  ASSERT_NE(env.restorable(), nullptr);
+  env.restorable()->set_state(std::vector<double>{9.0});
+  EXPECT_EQ(env.current_observation(), (Observation{9.0F}));
   EXPECT_EQ(env.action_space().n, 2);
   EXPECT_EQ(env.observation_space().size(), 1U);
 }

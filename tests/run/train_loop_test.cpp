@@ -28,8 +28,7 @@ class ScriptedEnv final : public Env {
   const BoxSpace& observation_space() const override { return space_; }
   const DiscreteSpace& action_space() const override { return actions_; }
   std::vector<double> state() const override { return {static_cast<double>(t_)}; }
-  void set_state(std::span<const double>) override {}
-  Observation observe() const override { return {static_cast<float>(t_)}; }
+  Observation current_observation() const override { return {static_cast<float>(t_)}; }
 
   std::vector<std::optional<std::uint64_t>> seeds;
 

@@ -17,13 +17,14 @@ struct AcrobotConfig {
   Dynamics dynamics = Dynamics::book;
 };
 
-class Acrobot final : public Env {
+class Acrobot final : public Env, public StateRestorable {
  public:
   explicit Acrobot(AcrobotConfig config = {});
 
   // Draws the state from uniform(-0.1, 0.1) rounded to float32, as Gymnasium does. Without a
   // seed the generator continues; before the first seed it is seeded with 0.
   Observation reset(std::optional<std::uint64_t> seed = std::nullopt) override;
+  // Its info: goal_reached once the tip swings above the line, the step that terminates.
   StepResult step(int action) override;
 
   const BoxSpace& observation_space() const override { return observation_space_; }
@@ -31,8 +32,9 @@ class Acrobot final : public Env {
 
   // [theta1, theta2, dtheta1, dtheta2]
   std::vector<double> state() const override;
+  Observation current_observation() const override;
+  StateRestorable* restorable() override { return this; }
   void set_state(std::span<const double> state) override;
-  Observation observe() const override;
 
  private:
   AcrobotConfig config_;

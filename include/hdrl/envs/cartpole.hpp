@@ -16,21 +16,23 @@ struct CartPoleConfig {
   Integrator integrator = Integrator::euler;
 };
 
-class CartPole final : public Env {
+class CartPole final : public Env, public StateRestorable {
  public:
   explicit CartPole(CartPoleConfig config = {});
 
   // Draws the state from uniform(-0.05, 0.05) as Gymnasium does. Without a seed the generator
   // continues; before the first seed it is seeded with 0 (Gymnasium would use OS entropy).
   Observation reset(std::optional<std::uint64_t> seed = std::nullopt) override;
+  // Its info is empty: a terminated step is a failure, which the flag already says.
   StepResult step(int action) override;
 
   const BoxSpace& observation_space() const override { return observation_space_; }
   const DiscreteSpace& action_space() const override { return action_space_; }
 
   std::vector<double> state() const override;
+  Observation current_observation() const override;
+  StateRestorable* restorable() override { return this; }
   void set_state(std::span<const double> state) override;
-  Observation observe() const override;
 
  private:
   CartPoleConfig config_;

@@ -10,7 +10,7 @@
 
 namespace hdrl {
 
-class Chain final : public Env {
+class Chain final : public Env, public StateRestorable {
  public:
   // Throws hdrl::Error for n < 2.
   explicit Chain(int n);
@@ -19,6 +19,7 @@ class Chain final : public Env {
 
   // Deterministic: the seed is accepted and has no effect.
   Observation reset(std::optional<std::uint64_t> seed = std::nullopt) override;
+  // Its info: goal_reached in state N, and the furthest state the episode has reached.
   StepResult step(int action) override;
 
   const BoxSpace& observation_space() const override { return observation_space_; }
@@ -26,13 +27,15 @@ class Chain final : public Env {
 
   // {index}, the current state's number in 1..N.
   std::vector<double> state() const override;
-  void set_state(std::span<const double> state) override;
   // Thermometer encoding, as bootstrapped DQN used: x_j = 1 for j <= index, else 0.
-  Observation observe() const override;
+  Observation current_observation() const override;
+  StateRestorable* restorable() override { return this; }
+  void set_state(std::span<const double> state) override;
 
  private:
   int n_;
   int index_ = 2;
+  int furthest_ = 2;  // since the reset, or since the state was set
   BoxSpace observation_space_;
   DiscreteSpace action_space_{2};
 };

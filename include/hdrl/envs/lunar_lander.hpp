@@ -22,8 +22,7 @@ inline bool is_lunar_lander(std::string_view env_name) {
   return env_name.starts_with("LunarLander-");
 }
 
-// The reward of the step on which the lander comes to rest, in every variant: the one way to
-// tell a landing from a crash or a timeout after the fact.
+// The reward of the step on which the lander comes to rest, in every variant.
 inline constexpr double kLunarLanderAtRestReward = 100.0;
 
 struct LunarLanderConfig {
@@ -58,7 +57,8 @@ class LunarLander final : public Env {
   // whose observation it returns. Without a seed the generator continues; before the first seed
   // it is seeded with 0.
   Observation reset(std::optional<std::uint64_t> seed = std::nullopt) override;
-  // 0 no-op, 1 left orientation engine, 2 main engine, 3 right orientation engine.
+  // 0 no-op, 1 left orientation engine, 2 main engine, 3 right orientation engine. Its info:
+  // landed once the lander has come to rest (Box2D put it to sleep), the step that terminates.
   StepResult step(int action) override;
 
   const BoxSpace& observation_space() const override { return observation_space_; }
@@ -70,12 +70,11 @@ class LunarLander final : public Env {
   // the same flags as observation values 6 and 7. As in Gymnasium, a leg's flag follows its
   // latest contact event: a leg resting across the vertex between two terrain edges reads 0 once
   // one of its two contacts ends.
+  // Not restorable: a Box2D world's contacts, joint impulses and sleep timers are not part of
+  // any state vector, so an episode can only be reproduced from its seed.
   std::vector<double> state() const override;
-  // Always throws hdrl::Error: a Box2D world's contacts, joint impulses and sleep timers are not
-  // part of any state vector, so an episode can only be reproduced from its seed.
-  void set_state(std::span<const double> state) override;
   // The observation of the last step (or of reset's hidden step).
-  Observation observe() const override;
+  Observation current_observation() const override;
 
   const LunarLanderResetDraws& reset_draws() const { return draws_; }
 

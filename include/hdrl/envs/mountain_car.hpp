@@ -14,13 +14,14 @@ struct MountainCarConfig {
   double goal_velocity = 0.0;
 };
 
-class MountainCar final : public Env {
+class MountainCar final : public Env, public StateRestorable {
  public:
   explicit MountainCar(MountainCarConfig config = {});
 
   // Draws the position from uniform(-0.6, -0.4) with velocity 0, as Gymnasium does. Without a
   // seed the generator continues; before the first seed it is seeded with 0.
   Observation reset(std::optional<std::uint64_t> seed = std::nullopt) override;
+  // Its info: goal_reached once the car is at the flag, the step that terminates.
   StepResult step(int action) override;
 
   const BoxSpace& observation_space() const override { return observation_space_; }
@@ -28,8 +29,9 @@ class MountainCar final : public Env {
 
   // [position, velocity]
   std::vector<double> state() const override;
+  Observation current_observation() const override;
+  StateRestorable* restorable() override { return this; }
   void set_state(std::span<const double> state) override;
-  Observation observe() const override;
 
  private:
   MountainCarConfig config_;

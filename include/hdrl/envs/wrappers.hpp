@@ -19,8 +19,10 @@ class EnvWrapper : public Env {
   const BoxSpace& observation_space() const override;
   const DiscreteSpace& action_space() const override;
   std::vector<double> state() const override;
-  void set_state(std::span<const double> state) override;
-  Observation observe() const override;
+  Observation current_observation() const override;
+  // The wrapped environment's, so that a restored state bypasses the wrappers, as Gymnasium's
+  // env.unwrapped.state = ... does.
+  StateRestorable* restorable() override;
 
  protected:
   Env& inner() { return *inner_; }
