@@ -91,8 +91,14 @@ TEST(Registry, EveryEnvironmentButLunarLanderCanRestoreAStateThroughItsWrappers)
   for (const auto& info : registered_envs()) {
     const std::string name = info.name == "Chain-N" ? "Chain-10" : info.name;
     SCOPED_TRACE(name);
-    const bool restorable = make_env(name)->restorable() != nullptr;
-    EXPECT_EQ(restorable, !name.starts_with("LunarLander-"));
+    const auto env = make_env(name);
+    ASSERT_EQ(env->restorable() != nullptr, !name.starts_with("LunarLander-"));
+    if (!env->restorable()) continue;
+    env->reset(0);
+    const std::vector<double> start = env->state();
+    env->step(0);
+    env->restorable()->set_state(start);
+    EXPECT_EQ(env->state(), start);
   }
 }
 

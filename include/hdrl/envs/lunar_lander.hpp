@@ -70,8 +70,8 @@ class LunarLander final : public Env {
   // the same flags as observation values 6 and 7. As in Gymnasium, a leg's flag follows its
   // latest contact event: a leg resting across the vertex between two terrain edges reads 0 once
   // one of its two contacts ends.
-  // Not restorable: a Box2D world's contacts, joint impulses and sleep timers are not part of
-  // any state vector, so an episode can only be reproduced from its seed.
+  // restorable() stays null: a Box2D world's contacts, joint impulses and sleep timers are not
+  // part of any state vector, so an episode can only be reproduced from its seed.
   std::vector<double> state() const override;
   // The observation of the last step (or of reset's hidden step).
   Observation current_observation() const override;
