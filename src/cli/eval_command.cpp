@@ -12,8 +12,8 @@
 
 #include "commands.hpp"
 #include "env_options.hpp"
-#include "hdrl/envs/lunar_lander.hpp"
 #include "hdrl/envs/registry.hpp"
+#include "hdrl/envs/wrappers.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/experiment/statistics.hpp"
 #include "hdrl/run/make_policy.hpp"
@@ -36,33 +36,26 @@ struct EvalArgs {
   bool overwrite = false;
 };
 
-// How the episodes ended, which the run's EpisodeRecords do not say: it watches the policy's
-// transitions and passes everything through.
-class EndingTally final : public Agent {
+// How the episodes ended, which the run's EpisodeRecords do not say: it reads each episode's last
+// step as the environment reports it and passes everything through.
+class EndingTally final : public EnvWrapper {
  public:
-  explicit EndingTally(Agent& policy) : policy_(policy) {}
+  using EnvWrapper::EnvWrapper;
 
-  void on_episode_start() override { policy_.on_episode_start(); }
-  int act(std::span<const float> observation) override { return policy_.act(observation); }
-  void observe(const Transition& transition) override {
-    policy_.observe(transition);
-    last_ = transition;
-  }
-  void on_episode_end() override {
-    policy_.on_episode_end();
-    terminated += last_.terminated ? 1 : 0;
-    truncated += last_.truncated ? 1 : 0;
-    at_rest += last_.terminated && last_.reward == kLunarLanderAtRestReward ? 1 : 0;
+  StepResult step(int action) override {
+    StepResult result = EnvWrapper::step(action);
+    if (result.terminated || result.truncated) {
+      terminated += result.terminated ? 1 : 0;
+      truncated += result.truncated ? 1 : 0;
+      if (result.info.landed) landed = landed.value_or(0) + (*result.info.landed ? 1 : 0);
+    }
+    return result;
   }
 
   long long terminated = 0;
   long long truncated = 0;  // an episode can be both, if it ends on its last allowed step
-  // Episodes whose last step paid LunarLander's at-rest reward: the landings.
-  long long at_rest = 0;
-
- private:
-  Agent& policy_;
-  Transition last_;
+  // The episodes that ended with the lander at rest; none for an environment without a lander.
+  std::optional<long long> landed;
 };
 
 void run(const EvalArgs& args) {
@@ -70,17 +63,16 @@ void run(const EvalArgs& args) {
     throw Error(fmt::format("--episodes must be positive, got {}", args.episodes));
   }
   const EnvOptions env_options = parse_env_options(args.env_opts);
-  std::unique_ptr<Env> env = make_env(args.env, env_options);
+  EndingTally env(make_env(args.env, env_options));
   std::unique_ptr<Agent> policy =
-      make_policy(args.policy, args.env, env->action_space().n, args.seed);
-  EndingTally tally(*policy);
+      make_policy(args.policy, args.env, env.action_space().n, args.seed);
 
   RunRecorder recorder(args.out, args.overwrite);
   MovingAverage average(kAverageWindow);
   std::vector<double> returns;
   ProgressLine progress;
   const RunTotals totals = run_training(
-      *env, tally, {.episodes = args.episodes}, args.seed, [&](const EpisodeRecord& episode) {
+      env, *policy, {.episodes = args.episodes}, args.seed, [&](const EpisodeRecord& episode) {
         recorder.record(episode);
         average.add(episode.episode_return);
         returns.push_back(episode.episode_return);
@@ -94,7 +86,6 @@ void run(const EvalArgs& args) {
   // one episode.
   const Spread spread = spread_of(returns);
   const auto [min_return, max_return] = std::ranges::minmax(returns);
-  const bool counts_landings = is_lunar_lander(args.env);
   nlohmann::json summary =
       run_summary("policy", args.policy, args.env, env_options, args.seed, totals);
   summary.update({
@@ -103,10 +94,10 @@ void run(const EvalArgs& args) {
       {"min_return", min_return},
       {"max_return", max_return},
       {"mean_return_last20", average.mean()},
-      {"terminated", tally.terminated},
-      {"truncated", tally.truncated},
+      {"terminated", env.terminated},
+      {"truncated", env.truncated},
   });
-  if (counts_landings) summary["landed"] = tally.at_rest;
+  if (env.landed) summary["landed"] = *env.landed;
   recorder.write_summary(summary);
 
   std::cout << fmt::format(
@@ -115,11 +106,11 @@ void run(const EvalArgs& args) {
       args.policy, args.env, args.seed, totals.episodes, totals.total_steps, totals.wall_seconds,
       spread.mean, spread.sd ? fmt::format("{:.2f}", *spread.sd) : std::string("n/a"), min_return,
       max_return);
-  std::cout << fmt::format("ended: {} terminated, {} truncated", tally.terminated, tally.truncated);
-  if (counts_landings) {
+  std::cout << fmt::format("ended: {} terminated, {} truncated", env.terminated, env.truncated);
+  if (env.landed) {
     std::cout << fmt::format(
-        "; landed (came to rest) in {} of {} ({:.0f}%)", tally.at_rest, totals.episodes,
-        100.0 * static_cast<double>(tally.at_rest) / static_cast<double>(totals.episodes));
+        "; landed (came to rest) in {} of {} ({:.0f}%)", *env.landed, totals.episodes,
+        100.0 * static_cast<double>(*env.landed) / static_cast<double>(totals.episodes));
   }
   std::cout << fmt::format("\nwrote {}/episodes.csv and {}/summary.json\n", args.out, args.out);
 }
