@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/test_names.hpp"
 #include "hdrl/agents/make_agent.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/run/task_defaults.hpp"
@@ -39,7 +40,7 @@ TEST_P(DqnDeterminism, AnotherSeedGivesOtherEpisodes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DqnAlgorithms, DqnDeterminism, ::testing::Values("ddqn", "tdqn", "bdqn"),
-                         [](const auto& test) { return test.param; });
+                         testing::CamelCaseName());
 
 }  // namespace
 }  // namespace hdrl

@@ -9,6 +9,7 @@
 
 #include "../support/command.hpp"
 #include "../support/scratch_directory.hpp"
+#include "../support/test_names.hpp"
 
 namespace hdrl {
 namespace {
@@ -50,8 +51,7 @@ TEST_P(DqnTrainCommandRepeat, IsBitForBitRepeatableForTheSameSeed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DqnAlgorithms, DqnTrainCommandRepeat,
-                         ::testing::Values("ddqn", "tdqn", "bdqn"),
-                         [](const auto& test) { return test.param; });
+                         ::testing::Values("ddqn", "tdqn", "bdqn"), testing::CamelCaseName());
 
 TEST_F(DdqnTrainCommand, RejectsAHiddenLayerOfWidthZero) {
   const auto result =

@@ -9,6 +9,7 @@
 
 #include "../support/command.hpp"
 #include "../support/scratch_directory.hpp"
+#include "../support/test_names.hpp"
 
 namespace hdrl {
 namespace {
@@ -110,6 +111,11 @@ struct BadEval {
   const char* message;
 };
 
+void PrintTo(const BadEval& input, std::ostream* out) {
+  *out << input.name << ": hdrl eval " << input.arguments << " (expects \"" << input.message
+       << "\")";
+}
+
 class EvalCommandRejects : public EvalCommand, public ::testing::WithParamInterface<BadEval> {};
 
 TEST_P(EvalCommandRejects, BadInputWithOneClearMessageAndNoRun) {
@@ -121,7 +127,7 @@ TEST_P(EvalCommandRejects, BadInputWithOneClearMessageAndNoRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Cases, EvalCommandRejects,
+    BadInput, EvalCommandRejects,
     ::testing::Values(
         BadEval{"HeuristicOffLunarLander", "--policy heuristic --env CartPole-v1 --episodes 2",
                 "CartPole-v1 has no heuristic"},
@@ -142,7 +148,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "LunarLander-v3: option gravity=-20 is not between -12 and 0"},
         BadEval{"MalformedEnvOpt", "--policy random --env CartPole-v1 --episodes 2 --env-opt x",
                 "not of the form key=value"}),
-    [](const ::testing::TestParamInfo<BadEval>& param) { return std::string(param.param.name); });
+    testing::NameMember());
 
 TEST(EvalHelp, NamesBothPolicies) {
   const auto result = run_hdrl("eval --help");

@@ -8,6 +8,7 @@
 
 #include "../support/command.hpp"
 #include "../support/scratch_directory.hpp"
+#include "../support/test_names.hpp"
 
 namespace hdrl {
 namespace {
@@ -134,6 +135,10 @@ struct BadInput {
   const char* message;
 };
 
+void PrintTo(const BadInput& input, std::ostream* out) {
+  *out << input.name << ": hdrl " << input.arguments << " (expects \"" << input.message << "\")";
+}
+
 class TrainCommandRejects : public TrainCommand, public ::testing::WithParamInterface<BadInput> {};
 
 TEST_P(TrainCommandRejects, BadInputWithOneClearMessage) {
@@ -150,7 +155,7 @@ TEST_P(TrainCommandRejects, BadInputWithOneClearMessage) {
 constexpr const char* kOk = "--env CartPole-v1 --episodes 2 --out {dir}/run";
 
 INSTANTIATE_TEST_SUITE_P(
-    Cases, TrainCommandRejects,
+    BadInput, TrainCommandRejects,
     ::testing::Values(
         BadInput{"UnknownVerb", "frobnicate", "frobnicate"},
         BadInput{"UnknownFlag",
@@ -196,7 +201,7 @@ INSTANTIATE_TEST_SUITE_P(
             "MalformedEnvOpt",
             "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --env-opt novalue",
             "not of the form key=value"}),
-    [](const ::testing::TestParamInfo<BadInput>& param) { return std::string(param.param.name); });
+    testing::NameMember());
 
 TEST_F(TrainCommand, RejectsMalformedTomlNamingTheFile) {
   const auto config = write_file("bad.toml", "dim = = 3\n");

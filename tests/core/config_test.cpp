@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../support/test_names.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
@@ -132,6 +133,10 @@ struct OutOfRange {
   const char* message;
 };
 
+void PrintTo(const OutOfRange& range, std::ostream* out) {
+  *out << range.assignment << " (expects \"" << range.message << "\")";
+}
+
 class ConfigRange : public ::testing::TestWithParam<OutOfRange> {};
 
 TEST_P(ConfigRange, RejectsAValueOutsideTheKeysRange) {
@@ -141,7 +146,7 @@ TEST_P(ConfigRange, RejectsAValueOutsideTheKeysRange) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Keys, ConfigRange,
+    OutOfRange, ConfigRange,
     ::testing::Values(OutOfRange{"dim=0", "'dim' = 0 is outside [1"},
                       OutOfRange{"dim=-5", "'dim' = -5"},
                       OutOfRange{"mask_prob=0", "'mask_prob' = 0 is outside (0, 1]"},
@@ -155,7 +160,10 @@ INSTANTIATE_TEST_SUITE_P(
                       OutOfRange{"model_init=uniform", "'model_init' = 'uniform' is not one of"},
                       OutOfRange{"resample=never", "'resample'"},
                       OutOfRange{"target_sync_unit=hours", "'target_sync_unit'"},
-                      OutOfRange{"obs_scale=1,nan", "'obs_scale'"}));
+                      OutOfRange{"obs_scale=1,nan", "'obs_scale'"}),
+    [](const ::testing::TestParamInfo<OutOfRange>& range) {
+      return testing::camel_case(range.param.assignment);
+    });
 
 TEST(Config, AcceptsEveryPreset) {
   for (const auto algorithm : hdc_algorithms()) EXPECT_NO_THROW(validate(preset_for(algorithm)));

@@ -28,7 +28,10 @@ TEST_P(ChainOfLength, AlwaysMovingRightEarnsExactlyTenAndIsTruncatedAfterNPlusEi
   EXPECT_EQ(episode_return, 10.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Lengths, ChainOfLength, ::testing::Values(2, 10, 20));
+INSTANTIATE_TEST_SUITE_P(Lengths, ChainOfLength, ::testing::Values(2, 10, 20),
+                         [](const ::testing::TestParamInfo<int>& n) {
+                           return "N" + std::to_string(n.param);
+                         });
 
 TEST(Chain, StartsInStateTwoWithAThermometerObservation) {
   Chain env(5);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/test_names.hpp"
 #include "hdrl/env.hpp"
 
 namespace hdrl::golden {
@@ -41,10 +42,10 @@ inline EnvOptions options_of(const nlohmann::json& episode) {
   return options;
 }
 
-// "cartpole.jsonl" -> "cartpole", for tests parameterised by file.
+// "cartpole_setstate.jsonl" -> "CartpoleSetstate", for tests parameterised by file.
 inline std::string test_name(const ::testing::TestParamInfo<const char*>& file) {
   const std::string name = file.param;
-  return name.substr(0, name.find('.'));
+  return testing::camel_case(name.substr(0, name.find('.')));
 }
 
 }  // namespace hdrl::golden

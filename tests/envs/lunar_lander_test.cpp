@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "../support/test_names.hpp"
 #include "hdrl/agents/lunar_lander_heuristic.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"
@@ -316,6 +317,17 @@ struct BadOption {
   const char* message;
 };
 
+// "enable_wind=false turbulence_power=1", as the options would be given on the command line.
+std::string options_text(const EnvOptions& options) {
+  std::string text;
+  for (const auto& [key, value] : options) text += (text.empty() ? "" : " ") + key + "=" + value;
+  return text;
+}
+
+void PrintTo(const BadOption& option, std::ostream* out) {
+  *out << options_text(option.options) << " (expects \"" << option.message << "\")";
+}
+
 class LunarLanderOptions : public ::testing::TestWithParam<BadOption> {};
 
 TEST_P(LunarLanderOptions, AreRejectedWithAMessageNamingTheProblem) {
@@ -325,7 +337,7 @@ TEST_P(LunarLanderOptions, AreRejectedWithAMessageNamingTheProblem) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Bad, LunarLanderOptions,
+    BadOption, LunarLanderOptions,
     ::testing::Values(BadOption{{{"gravity", "-12"}}, "gravity=-12 is not between -12 and 0"},
                       BadOption{{{"gravity", "0"}}, "gravity=0 is not between -12 and 0"},
                       BadOption{{{"gravity", "down"}}, "gravity=down is not a finite number"},
@@ -333,7 +345,10 @@ INSTANTIATE_TEST_SUITE_P(
                       BadOption{{{"wind_power", "5"}}, "wind_power needs enable_wind=true"},
                       BadOption{{{"turbulence_power", "1"}, {"enable_wind", "false"}},
                                 "turbulence_power needs enable_wind=true"},
-                      BadOption{{{"continuous", "true"}}, "no option 'continuous'"}));
+                      BadOption{{{"continuous", "true"}}, "no option 'continuous'"}),
+    [](const ::testing::TestParamInfo<BadOption>& option) {
+      return testing::camel_case(options_text(option.param.options));
+    });
 
 TEST(LunarLanderSparse, PaysNothingInFlightNorForACrash) {
   const auto env = make_env("LunarLander-sparse");

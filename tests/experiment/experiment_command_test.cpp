@@ -14,6 +14,7 @@
 #include "../support/command.hpp"
 #include "../support/lines.hpp"
 #include "../support/scratch_directory.hpp"
+#include "../support/test_names.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/experiment/experiment_spec.hpp"
 
@@ -120,7 +121,8 @@ TEST_P(QuickExperiment, WritesEveryTrialTheAggregateAndThePlots) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryExperiment, QuickExperiment,
-                         ::testing::ValuesIn(experiment_names(kExperiments)));
+                         ::testing::ValuesIn(experiment_names(kExperiments)),
+                         testing::CamelCaseName());
 
 TEST_F(ExperimentDirectory, RerunSkipsFinishedTrialsAndRedoesAnUnfinishedOneIdentically) {
   ASSERT_EQ(experiment("fig8a --quick --no-plot").exit_code, 0);

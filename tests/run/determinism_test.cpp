@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/test_names.hpp"
 #include "hdrl/agents/make_agent.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/run/task_defaults.hpp"
@@ -48,7 +49,8 @@ TEST_P(Determinism, AnotherSeedGivesOtherEpisodes) {
   EXPECT_NE(first_lengths, other_lengths);
 }
 
-INSTANTIATE_TEST_SUITE_P(HdcAlgorithms, Determinism, ::testing::Values("qhd", "tqhd", "bqhd"));
+INSTANTIATE_TEST_SUITE_P(HdcAlgorithms, Determinism, ::testing::Values("qhd", "tqhd", "bqhd"),
+                         testing::CamelCaseName());
 
 }  // namespace
 }  // namespace hdrl
