@@ -7,10 +7,25 @@
 #include "hdrl/error.hpp"
 
 namespace hdrl {
+namespace {
+
+// Checked before the storage is sized by them, which a negative size would make fail in the
+// allocator instead.
+int checked_capacity(int capacity, int observation_size, int members) {
+  if (capacity <= 0 || observation_size <= 0 || members <= 0) {
+    throw Error(
+        fmt::format("replay buffer needs positive sizes, got capacity {}, observation {}, "
+                    "members {}",
+                    capacity, observation_size, members));
+  }
+  return capacity;
+}
+
+}  // namespace
 
 ReplayBuffer::ReplayBuffer(int capacity, int observation_size, int members, double mask_prob,
                            MaskDraw mask_draw)
-    : capacity_(capacity),
+    : capacity_(checked_capacity(capacity, observation_size, members)),
       observation_size_(observation_size),
       members_(members),
       mask_prob_(mask_prob),
@@ -21,14 +36,7 @@ ReplayBuffer::ReplayBuffer(int capacity, int observation_size, int members, doub
       rewards_(static_cast<std::size_t>(capacity)),
       terminated_(static_cast<std::size_t>(capacity)),
       masks_(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(members), 1),
-      episode_mask_(static_cast<std::size_t>(members), 1) {
-  if (capacity <= 0 || observation_size <= 0 || members <= 0) {
-    throw Error(
-        fmt::format("replay buffer needs positive sizes, got capacity {}, observation {}, "
-                    "members {}",
-                    capacity, observation_size, members));
-  }
-}
+      episode_mask_(static_cast<std::size_t>(members), 1) {}
 
 int ReplayBuffer::add(std::span<const float> state, int action, double reward,
                       std::span<const float> next_state, bool terminated, Pcg64& mask_rng) {

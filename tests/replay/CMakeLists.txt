@@ -1,0 +1,2 @@
+hdrl_test(replay_buffer_test replay_buffer_test.cpp)
+hdrl_test(feature_store_test feature_store_test.cpp)

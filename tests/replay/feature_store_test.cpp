@@ -1,0 +1,87 @@
+#include "hdrl/replay/feature_store.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+// Features of state `i` of width 3, told apart from every other state's.
+Eigen::RowVectorXf features(float i) { return Eigen::RowVector3f(i, i + 0.25F, -i); }
+
+TEST(FeatureStore, GathersTheStatesFeaturesThenTheNextStatesFeatures) {
+  FeatureStore store(4, 3);
+  for (int slot = 0; slot < 3; ++slot) {
+    store.put(slot, features(static_cast<float>(slot)), features(10.0F + static_cast<float>(slot)));
+  }
+  const std::vector<int> slots{2, 0, 2};
+  RowMatrix out;
+  store.gather(slots, out);
+  ASSERT_EQ(out.rows(), 6);
+  ASSERT_EQ(out.cols(), 3);
+  for (std::size_t b = 0; b < slots.size(); ++b) {
+    const auto slot = static_cast<float>(slots[b]);
+    EXPECT_EQ(out.row(static_cast<Eigen::Index>(b)), features(slot)) << "row " << b;
+    EXPECT_EQ(out.row(static_cast<Eigen::Index>(b + slots.size())), features(10.0F + slot))
+        << "row " << b + slots.size();
+  }
+}
+
+TEST(FeatureStore, PuttingAFilledSlotAgainReplacesIt) {
+  FeatureStore store(2, 3);
+  store.put(0, features(1.0F), features(2.0F));
+  store.put(1, features(3.0F), features(4.0F));
+  store.put(0, features(5.0F), features(6.0F));  // the buffer wrapped around
+  RowMatrix out;
+  store.gather(std::vector<int>{0, 1}, out);
+  EXPECT_EQ(out.row(0), features(5.0F));
+  EXPECT_EQ(out.row(1), features(3.0F));
+  EXPECT_EQ(out.row(2), features(6.0F));
+  EXPECT_EQ(out.row(3), features(4.0F));
+}
+
+TEST(FeatureStore, RejectsSizesThatAreNotPositive) {
+  EXPECT_THAT([] { FeatureStore(0, 3); },
+              ThrowsMessage<Error>(HasSubstr("positive sizes, got capacity 0, width 3")));
+  EXPECT_THROW(FeatureStore(3, 0), Error);
+  EXPECT_THROW(FeatureStore(-2, 3), Error);
+}
+
+TEST(FeatureStore, RejectsASlotAheadOfTheFilledOnes) {
+  FeatureStore store(4, 3);
+  store.put(0, features(0.0F), features(0.0F));
+  EXPECT_THAT([&] { store.put(2, features(0.0F), features(0.0F)); },
+              ThrowsMessage<Error>(HasSubstr("(1 filled, width 3) cannot put slot 2")));
+  EXPECT_THROW(store.put(-1, features(0.0F), features(0.0F)), Error);
+}
+
+TEST(FeatureStore, RejectsASlotBeyondItsCapacity) {
+  FeatureStore store(1, 3);
+  store.put(0, features(0.0F), features(0.0F));
+  EXPECT_THROW(store.put(1, features(0.0F), features(0.0F)), Error);
+}
+
+TEST(FeatureStore, RejectsFeaturesOfAnotherWidth) {
+  FeatureStore store(2, 3);
+  EXPECT_THAT([&] { store.put(0, Eigen::RowVector2f(1, 2), features(0.0F)); },
+              ThrowsMessage<Error>(HasSubstr("of widths 2 and 3")));
+  EXPECT_THROW(store.put(0, features(0.0F), Eigen::RowVector4f(1, 2, 3, 4)), Error);
+}
+
+TEST(FeatureStore, RejectsGatheringASlotNotYetFilled) {
+  FeatureStore store(4, 3);
+  store.put(0, features(0.0F), features(0.0F));
+  RowMatrix out;
+  EXPECT_THAT([&] { store.gather(std::vector<int>{0, 1}, out); },
+              ThrowsMessage<Error>(HasSubstr("holds 1 slots, asked for slot 1")));
+}
+
+}  // namespace
+}  // namespace hdrl

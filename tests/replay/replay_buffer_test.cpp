@@ -1,0 +1,241 @@
+#include "hdrl/replay/replay_buffer.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <set>
+#include <tuple>
+#include <vector>
+
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+using Mask = std::vector<std::uint8_t>;
+
+constexpr int kObservationSize = 2;
+
+// Transition number i, told apart from every other by each of its fields.
+struct Numbered {
+  explicit Numbered(int i)
+      : state{static_cast<float>(i), -static_cast<float>(i)},
+        next_state{static_cast<float>(i) + 0.5F, 1.0F},
+        action(i % 3),
+        reward(10.0 * i),
+        terminated(i % 4 == 0) {}
+
+  std::vector<float> state;
+  std::vector<float> next_state;
+  int action;
+  double reward;
+  bool terminated;
+};
+
+int add_numbered(ReplayBuffer& buffer, int i, Pcg64& mask_rng) {
+  const Numbered transition(i);
+  return buffer.add(transition.state, transition.action, transition.reward,
+                    transition.next_state, transition.terminated, mask_rng);
+}
+
+// A buffer that transitions 0 .. added - 1 went into, their masks drawn with a generator of
+// `mask_seed`.
+ReplayBuffer filled(int capacity, int added, int members = 1, double mask_prob = 1.0,
+                    std::uint64_t mask_seed = 0) {
+  ReplayBuffer buffer(capacity, kObservationSize, members, mask_prob);
+  Pcg64 mask_rng(mask_seed);
+  for (int i = 0; i < added; ++i) add_numbered(buffer, i, mask_rng);
+  return buffer;
+}
+
+Minibatch sample_of(const ReplayBuffer& buffer, int batch_size, std::uint64_t seed) {
+  Pcg64 rng(seed);
+  Minibatch batch;
+  buffer.sample(batch_size, rng, batch);
+  return batch;
+}
+
+// Which numbered transition a minibatch row holds (the first state entry is its number).
+int number_of(const Minibatch& batch, int row) { return static_cast<int>(batch.states(row, 0)); }
+
+Mask mask_of(const ReplayBuffer& buffer, int slot) {
+  const auto mask = buffer.mask(slot);
+  return {mask.begin(), mask.end()};
+}
+
+TEST(ReplayBuffer, FillsSlotsInOrderAndWrapsAroundToTheOldest) {
+  ReplayBuffer buffer(3, kObservationSize, 1, 1.0);
+  Pcg64 mask_rng(0);
+  std::vector<int> slots;
+  std::vector<int> sizes;
+  for (int i = 0; i < 7; ++i) {
+    slots.push_back(add_numbered(buffer, i, mask_rng));
+    sizes.push_back(buffer.size());
+  }
+  EXPECT_EQ(slots, (std::vector<int>{0, 1, 2, 0, 1, 2, 0}));
+  EXPECT_EQ(sizes, (std::vector<int>{1, 2, 3, 3, 3, 3, 3}));
+  EXPECT_EQ(buffer.capacity(), 3);
+}
+
+TEST(ReplayBuffer, HoldsOnlyTheLastCapacityTransitionsOnceFull) {
+  const Minibatch batch = sample_of(filled(3, 7), 300, 5);
+  std::set<int> sampled;
+  for (int b = 0; b < 300; ++b) sampled.insert(number_of(batch, b));
+  EXPECT_EQ(sampled, (std::set<int>{4, 5, 6}));
+}
+
+TEST(ReplayBuffer, SamplesReturnTheTransitionStoredInTheirSlot) {
+  ReplayBuffer buffer(8, kObservationSize, 3, 0.5);
+  Pcg64 mask_rng(1);
+  std::vector<int> number_in_slot(8);
+  for (int i = 0; i < 11; ++i) number_in_slot[add_numbered(buffer, i, mask_rng)] = i;
+  const Minibatch batch = sample_of(buffer, 64, 2);
+  ASSERT_EQ(batch.slots.size(), 64U);
+  for (int b = 0; b < 64; ++b) {
+    const int slot = batch.slots[static_cast<std::size_t>(b)];
+    const Numbered stored(number_in_slot[static_cast<std::size_t>(slot)]);
+    const auto row = static_cast<std::size_t>(b);
+    EXPECT_EQ(number_of(batch, b), number_in_slot[static_cast<std::size_t>(slot)]);
+    EXPECT_EQ(batch.states(b, 1), stored.state[1]);
+    EXPECT_EQ(batch.next_states(b, 0), stored.next_state[0]);
+    EXPECT_EQ(batch.next_states(b, 1), stored.next_state[1]);
+    EXPECT_EQ(batch.actions[row], stored.action);
+    EXPECT_EQ(batch.rewards[row], static_cast<float>(stored.reward));
+    EXPECT_EQ(batch.terminated[row], stored.terminated ? 1 : 0);
+    for (int member = 0; member < 3; ++member) {
+      EXPECT_EQ(batch.masks(b, member), buffer.mask(slot)[static_cast<std::size_t>(member)]);
+    }
+  }
+}
+
+TEST(ReplayBuffer, GroupsASampleByAction) {
+  const Minibatch batch = sample_of(filled(30, 30), 50, 3);
+  EXPECT_TRUE(std::is_sorted(batch.actions.begin(), batch.actions.end()));
+  EXPECT_EQ(std::set<int>(batch.actions.begin(), batch.actions.end()), (std::set<int>{0, 1, 2}));
+}
+
+TEST(ReplayBuffer, SamplesEverySlotAboutEquallyOften) {
+  const Minibatch batch = sample_of(filled(4, 4), 4000, 4);
+  std::vector<int> counts(4);
+  for (const int slot : batch.slots) ++counts[static_cast<std::size_t>(slot)];
+  for (const int count : counts) {
+    EXPECT_GT(count, 850);  // 1000 expected, standard deviation 27
+    EXPECT_LT(count, 1150);
+  }
+}
+
+TEST(ReplayBuffer, SamplingWithTheSameSeedRepeatsItself) {
+  const ReplayBuffer buffer = filled(20, 20, 2, 0.5, 6);
+  EXPECT_EQ(sample_of(buffer, 32, 9).slots, sample_of(buffer, 32, 9).slots);
+  EXPECT_NE(sample_of(buffer, 32, 9).slots, sample_of(buffer, 32, 10).slots);
+}
+
+TEST(ReplayBuffer, MaskProbabilityOneGivesAllOnesAndDrawsNothing) {
+  ReplayBuffer buffer(5, kObservationSize, 4, 1.0);
+  EXPECT_TRUE(buffer.masks_all_ones());
+  Pcg64 mask_rng(7);
+  for (int i = 0; i < 5; ++i) add_numbered(buffer, i, mask_rng);
+  for (int slot = 0; slot < 5; ++slot) EXPECT_EQ(mask_of(buffer, slot), Mask(4, 1));
+  Pcg64 untouched(7);
+  EXPECT_EQ(mask_rng.next_u64(), untouched.next_u64());
+}
+
+TEST(ReplayBuffer, MaskBitsAreOnWithTheMaskProbability) {
+  constexpr int kTransitions = 2000;
+  constexpr int kMembers = 10;
+  const ReplayBuffer buffer = filled(kTransitions, kTransitions, kMembers, 0.3, 8);
+  EXPECT_FALSE(buffer.masks_all_ones());
+  int ones = 0;
+  for (int slot = 0; slot < kTransitions; ++slot) {
+    for (const auto bit : buffer.mask(slot)) {
+      EXPECT_TRUE(bit == 0 || bit == 1);
+      ones += bit;
+    }
+  }
+  // 20 000 Bernoulli(0.3) bits: the rate's standard deviation is 0.0032.
+  EXPECT_NEAR(ones / static_cast<double>(kTransitions * kMembers), 0.3, 0.02);
+}
+
+// The bits a generator seeded like the buffer's would give, `members` at a time.
+std::vector<Mask> expected_masks(std::uint64_t seed, int count, int members, double p) {
+  Pcg64 rng(seed);
+  std::vector<Mask> masks;
+  for (int i = 0; i < count; ++i) {
+    Mask mask;
+    for (int member = 0; member < members; ++member) mask.push_back(rng.bernoulli(p) ? 1 : 0);
+    masks.push_back(mask);
+  }
+  return masks;
+}
+
+TEST(ReplayBuffer, PerTransitionDrawGivesEachTransitionTheNextBitsOfTheGenerator) {
+  ReplayBuffer buffer(6, kObservationSize, 3, 0.5, MaskDraw::per_transition);
+  Pcg64 mask_rng(11);
+  buffer.start_episode();
+  for (int i = 0; i < 6; ++i) add_numbered(buffer, i, mask_rng);
+  const auto expected = expected_masks(11, 6, 3, 0.5);
+  for (int slot = 0; slot < 6; ++slot) {
+    EXPECT_EQ(mask_of(buffer, slot), expected[static_cast<std::size_t>(slot)]) << "slot " << slot;
+  }
+}
+
+TEST(ReplayBuffer, PerEpisodeDrawSharesOneMaskAcrossAnEpisode) {
+  ReplayBuffer buffer(12, kObservationSize, 3, 0.5, MaskDraw::per_episode);
+  Pcg64 mask_rng(12);
+  for (int episode = 0; episode < 4; ++episode) {
+    buffer.start_episode();
+    for (int t = 0; t < 3; ++t) add_numbered(buffer, 3 * episode + t, mask_rng);
+  }
+  // One draw of `members` bits per episode, at its first add().
+  const auto expected = expected_masks(12, 4, 3, 0.5);
+  for (int slot = 0; slot < 12; ++slot) {
+    EXPECT_EQ(mask_of(buffer, slot), expected[static_cast<std::size_t>(slot / 3)])
+        << "slot " << slot;
+  }
+  EXPECT_TRUE(std::any_of(expected.begin(), expected.end(),
+                          [&](const Mask& mask) { return mask != expected.front(); }))
+      << "the seed should give episodes different masks";
+}
+
+TEST(ReplayBuffer, PerEpisodeDrawWithoutStartEpisodeKeepsTheFirstMask) {
+  ReplayBuffer buffer(5, kObservationSize, 4, 0.5, MaskDraw::per_episode);
+  Pcg64 mask_rng(13);
+  for (int i = 0; i < 5; ++i) add_numbered(buffer, i, mask_rng);
+  const Mask first = expected_masks(13, 1, 4, 0.5).front();
+  for (int slot = 0; slot < 5; ++slot) EXPECT_EQ(mask_of(buffer, slot), first);
+}
+
+TEST(ReplayBuffer, RejectsSizesThatAreNotPositive) {
+  const std::tuple<int, int, int> sizes[] = {{0, 2, 1}, {4, 0, 1}, {4, 2, 0}, {-1, 2, 1}};
+  for (const auto& [capacity, observation, members] : sizes) {
+    EXPECT_THAT([&] { ReplayBuffer(capacity, observation, members, 1.0); },
+                ThrowsMessage<Error>(HasSubstr("replay buffer needs positive sizes")))
+        << capacity << " " << observation << " " << members;
+  }
+}
+
+TEST(ReplayBuffer, RejectsObservationsOfAnotherSize) {
+  ReplayBuffer buffer(4, kObservationSize, 1, 1.0);
+  Pcg64 mask_rng(0);
+  const std::vector<float> right(2, 0.0F);
+  const std::vector<float> wrong(3, 0.0F);
+  EXPECT_THAT([&] { buffer.add(wrong, 0, 0.0, right, false, mask_rng); },
+              ThrowsMessage<Error>(HasSubstr("observations of size 2, got 3 and 2")));
+  EXPECT_THROW(buffer.add(right, 0, 0.0, wrong, false, mask_rng), Error);
+  EXPECT_EQ(buffer.size(), 0);
+}
+
+TEST(ReplayBuffer, RejectsSamplingWhenEmpty) {
+  const ReplayBuffer buffer(4, kObservationSize, 1, 1.0);
+  Pcg64 rng(0);
+  Minibatch batch;
+  EXPECT_THAT([&] { buffer.sample(2, rng, batch); },
+              ThrowsMessage<Error>(HasSubstr("empty replay buffer")));
+}
+
+}  // namespace
+}  // namespace hdrl
