@@ -16,10 +16,9 @@
 #include "hdrl/config.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"
-#include "hdrl/run/moving_average.hpp"
+#include "hdrl/run/recorded_training.hpp"
 #include "hdrl/run/run_recorder.hpp"
 #include "hdrl/run/task_defaults.hpp"
-#include "hdrl/run/train_loop.hpp"
 #include "progress_line.hpp"
 
 namespace hdrl::cli {
@@ -39,8 +38,6 @@ struct TrainArgs {
   long long solve_count = 0;
   bool overwrite = false;
 };
-
-constexpr std::size_t kAverageWindow = 20;
 
 Config build_config(const TrainArgs& args) {
   Config config = preset_for(args.algo);
@@ -63,31 +60,25 @@ void report_task_defaults(const TrainArgs& args) {
   }
 }
 
-// The solve rule (the paper's chain protocol: the run ends once `count` episodes have returned
-// at least `return`); `solved_episode` is set to the episode that completed it.
-RunLimits build_limits(const TrainArgs& args, std::optional<long long>& solved_episode) {
+// The plan the arguments ask for, checked here so that a bad value is named by its flag.
+TrainingPlan build_plan(const TrainArgs& args) {
   for (const auto& [name, value] :
        {std::pair{"--episodes", args.episodes}, {"--steps", args.steps}}) {
     if (value && *value <= 0) throw Error(fmt::format("{} must be positive, got {}", name, *value));
   }
-  RunLimits limits{.episodes = args.episodes, .steps = args.steps};
-  if (!args.solve_return) return limits;
+  TrainingPlan plan{.episodes = args.episodes, .steps = args.steps};
+  if (!args.solve_return) return plan;
   if (!std::isfinite(*args.solve_return)) throw Error("--solve-return must be a finite number");
   if (args.solve_count <= 0) {
     throw Error(fmt::format("--solve-count must be positive, got {}", args.solve_count));
   }
-  limits.stop_when = [&solved_episode, target = *args.solve_return, needed = args.solve_count,
-                      reached = 0LL](const EpisodeRecord& episode) mutable {
-    if (episode.episode_return >= target && ++reached == needed) solved_episode = episode.episode;
-    return solved_episode.has_value();
-  };
-  return limits;
+  plan.solve = SolveRule{.min_return = *args.solve_return, .count = args.solve_count};
+  return plan;
 }
 
 void run(const TrainArgs& args) {
   const EnvOptions env_options = parse_env_options(args.env_opts);
-  std::optional<long long> solved_episode;
-  const RunLimits limits = build_limits(args, solved_episode);
+  const TrainingPlan plan = build_plan(args);
   std::unique_ptr<Env> env = make_env(args.env, env_options);
   const Config config = build_config(args);
   report_task_defaults(args);
@@ -97,36 +88,30 @@ void run(const TrainArgs& args) {
       make_agent(args.algo, config, observation_size, action_count, args.seed);
 
   RunRecorder recorder(args.out, args.overwrite);
-  MovingAverage average(kAverageWindow);
   ProgressLine progress;
-  const RunTotals totals =
-      run_training(*env, *agent, limits, args.seed, [&](const EpisodeRecord& episode) {
-        recorder.record(episode);
-        average.add(episode.episode_return);
+  const TrainingOutcome outcome = train_and_record(
+      *env, *agent, plan, args.seed, recorder,
+      [&](const EpisodeRecord& episode, double mean_return_last20) {
         progress.show(fmt::format(
             "{} {} | episode {} | return {:g} | avg{} {:.1f} | {:.0f} steps/s", args.algo, args.env,
-            episode.episode, episode.episode_return, kAverageWindow, average.mean(),
+            episode.episode, episode.episode_return, kReturnAverageWindow, mean_return_last20,
             static_cast<double>(episode.total_steps) / std::max(episode.wall_seconds, 1e-9)));
       });
   progress.finish();
 
+  const RunTotals& totals = outcome.totals;
   nlohmann::json summary = run_summary("algo", args.algo, args.env, env_options, args.seed, totals);
-  summary["mean_return_last20"] =
-      average.empty() ? nlohmann::json(nullptr) : nlohmann::json(average.mean());
-  if (args.solve_return) {
-    summary["solve_rule"] = {{"return", *args.solve_return}, {"count", args.solve_count}};
-    summary["solved_episode"] =
-        solved_episode ? nlohmann::json(*solved_episode) : nlohmann::json(nullptr);
-  }
+  add_outcome(summary, plan, outcome);
   summary["config"] = to_json(config);
   recorder.write_summary(summary);
   std::cout << fmt::format(
       "{} on {} (seed {}): {} episodes, {} steps in {:.1f} s ({:.0f} steps/s); mean return of the "
       "last {} episodes {}\nwrote {}/episodes.csv and {}/summary.json\n",
       args.algo, args.env, args.seed, totals.episodes, totals.total_steps, totals.wall_seconds,
-      totals.steps_per_second(), kAverageWindow,
-      average.empty() ? std::string("n/a") : fmt::format("{:.2f}", average.mean()), args.out,
-      args.out);
+      totals.steps_per_second(), kReturnAverageWindow,
+      outcome.mean_return_last20 ? fmt::format("{:.2f}", *outcome.mean_return_last20)
+                                 : std::string("n/a"),
+      args.out, args.out);
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "hdrl/run/solve_rule.hpp"
+
 namespace hdrl {
 
 // A named set of config overrides (--set key=value), optionally for some algorithms only.
@@ -18,12 +20,6 @@ struct Variant {
   std::vector<std::string> sets{};
   std::vector<std::string> algos{};  // empty: every algorithm of the experiment
   std::optional<double> value{};   // the swept quantity's value, for plots against it
-};
-
-// The paper's chain protocol: a run ends once `count` episodes returned at least `min_return`.
-struct SolveRule {
-  double min_return = 0.0;
-  long long count = 0;
 };
 
 struct Trial {
