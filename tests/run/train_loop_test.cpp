@@ -4,57 +4,18 @@
 
 #include <vector>
 
+#include "../support/scripted_run.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
 namespace {
 
-// An environment whose episodes last `length` steps and end terminated or truncated by turns.
-class ScriptedEnv final : public Env {
- public:
-  explicit ScriptedEnv(int length) : length_(length) {}
-  Observation reset(std::optional<std::uint64_t> seed) override {
-    seeds.push_back(seed);
-    t_ = 0;
-    return {0.0F};
-  }
-  StepResult step(int action) override {
-    ++t_;
-    const bool end = t_ == length_;
-    const bool terminal_episode = seeds.size() % 2 == 1;
-    return {
-        {static_cast<float>(t_)}, 1.0 + action, end && terminal_episode, end && !terminal_episode};
-  }
-  const BoxSpace& observation_space() const override { return space_; }
-  const DiscreteSpace& action_space() const override { return actions_; }
-  std::vector<double> state() const override { return {static_cast<double>(t_)}; }
-  void set_state(std::span<const double>) override {}
-  Observation observe() const override { return {static_cast<float>(t_)}; }
-
-  std::vector<std::optional<std::uint64_t>> seeds;
-
- private:
-  int length_;
-  int t_ = 0;
-  BoxSpace space_{{0.0F}, {100.0F}};
-  DiscreteSpace actions_{2};
-};
-
-class RecordingAgent final : public Agent {
- public:
-  void on_episode_start() override { ++starts; }
-  int act(std::span<const float>) override { return 1; }
-  void observe(const Transition& transition) override { transitions.push_back(transition); }
-  void on_episode_end() override { ++ends; }
-
-  int starts = 0;
-  int ends = 0;
-  std::vector<Transition> transitions;
-};
+using testing::ScriptedAgent;
+using testing::ScriptedEnv;
 
 TEST(RunTraining, RecordsEveryFinishedEpisode) {
   ScriptedEnv env(3);
-  RecordingAgent agent;
+  ScriptedAgent agent;
   std::vector<EpisodeRecord> episodes;
   const RunTotals totals = run_training(env, agent, {.episodes = 4}, 7,
                                         [&](const EpisodeRecord& e) { episodes.push_back(e); });
@@ -73,7 +34,7 @@ TEST(RunTraining, RecordsEveryFinishedEpisode) {
 
 TEST(RunTraining, SeedsOnlyTheFirstReset) {
   ScriptedEnv env(2);
-  RecordingAgent agent;
+  ScriptedAgent agent;
   run_training(env, agent, {.episodes = 3}, 42, nullptr);
   ASSERT_GE(env.seeds.size(), 3U);
   EXPECT_EQ(env.seeds[0], std::optional<std::uint64_t>(42));
@@ -83,7 +44,7 @@ TEST(RunTraining, SeedsOnlyTheFirstReset) {
 
 TEST(RunTraining, PassesTerminatedAndTruncatedApart) {
   ScriptedEnv env(2);
-  RecordingAgent agent;
+  ScriptedAgent agent;
   run_training(env, agent, {.episodes = 2}, 0, nullptr);
   ASSERT_EQ(agent.transitions.size(), 4U);
   EXPECT_TRUE(agent.transitions[1].terminated);
@@ -95,18 +56,45 @@ TEST(RunTraining, PassesTerminatedAndTruncatedApart) {
 
 TEST(RunTraining, StopsAtTheStepLimitWithoutRecordingTheCutEpisode) {
   ScriptedEnv env(4);
-  RecordingAgent agent;
+  ScriptedAgent agent;
   std::vector<EpisodeRecord> episodes;
   const RunTotals totals = run_training(env, agent, {.steps = 10}, 0,
                                         [&](const EpisodeRecord& e) { episodes.push_back(e); });
   EXPECT_EQ(totals.total_steps, 10);
   EXPECT_EQ(totals.episodes, 2);
   EXPECT_EQ(episodes.size(), 2U);
+  EXPECT_EQ(agent.starts, 3);
+  EXPECT_EQ(agent.ends, 2) << "the cut episode did not end";
+  EXPECT_EQ(agent.transitions.size(), 10U);
+}
+
+TEST(RunTraining, StopsAtTheEpisodeLimitWithStepsToSpare) {
+  ScriptedEnv env(4);
+  ScriptedAgent agent;
+  const RunTotals totals = run_training(env, agent, {.episodes = 2, .steps = 100}, 0, nullptr);
+  EXPECT_EQ(totals.episodes, 2);
+  EXPECT_EQ(totals.total_steps, 8);
+}
+
+TEST(RunTraining, StopsAfterTheFirstEpisodeStopWhenAccepts) {
+  ScriptedEnv env(2);
+  ScriptedAgent agent({1, 0, 0, 1, 1});  // returns 4, 2, 2, 4, 4
+  std::vector<long long> asked;
+  const RunLimits limits{.episodes = 10, .stop_when = [&](const EpisodeRecord& e) {
+                           asked.push_back(e.episode);
+                           return e.episode > 1 && e.episode_return == 4.0;
+                         }};
+  std::vector<long long> recorded;
+  const RunTotals totals =
+      run_training(env, agent, limits, 0, [&](const EpisodeRecord& e) { recorded.push_back(e.episode); });
+  EXPECT_EQ(totals.episodes, 4);
+  EXPECT_EQ(asked, (std::vector<long long>{1, 2, 3, 4}));
+  EXPECT_EQ(recorded, asked) << "the accepted episode is recorded too";
 }
 
 TEST(RunTraining, NeedsALimit) {
   ScriptedEnv env(4);
-  RecordingAgent agent;
+  ScriptedAgent agent;
   EXPECT_THROW(run_training(env, agent, {}, 0, nullptr), Error);
 }
 

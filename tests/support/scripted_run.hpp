@@ -1,0 +1,72 @@
+#pragma once
+
+// Test doubles for the training loop: an environment whose episodes follow a script and an agent
+// that plays a script and remembers what the loop told it.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "hdrl/agent.hpp"
+#include "hdrl/env.hpp"
+
+namespace hdrl::testing {
+
+// Episodes of `length` steps that end terminated and truncated by turns (the first terminated).
+// A step pays 1 + action and observes the number of steps taken in the episode.
+class ScriptedEnv final : public Env {
+ public:
+  explicit ScriptedEnv(int length) : length_(length) {}
+  Observation reset(std::optional<std::uint64_t> seed) override {
+    seeds.push_back(seed);
+    t_ = 0;
+    return {0.0F};
+  }
+  StepResult step(int action) override {
+    ++t_;
+    const bool end = t_ == length_;
+    const bool terminal_episode = seeds.size() % 2 == 1;
+    return {
+        {static_cast<float>(t_)}, 1.0 + action, end && terminal_episode, end && !terminal_episode};
+  }
+  const BoxSpace& observation_space() const override { return space_; }
+  const DiscreteSpace& action_space() const override { return actions_; }
+  std::vector<double> state() const override { return {static_cast<double>(t_)}; }
+  void set_state(std::span<const double>) override {}
+  Observation observe() const override { return {static_cast<float>(t_)}; }
+
+  std::vector<std::optional<std::uint64_t>> seeds;  // of every reset, in order
+
+ private:
+  int length_;
+  int t_ = 0;
+  BoxSpace space_{{0.0F}, {100.0F}};
+  DiscreteSpace actions_{2};
+};
+
+// Plays action_by_episode[e] throughout episode e (action 1 once the script runs out), so that
+// with ScriptedEnv an episode of length L returns L * (1 + its action).
+class ScriptedAgent final : public Agent {
+ public:
+  explicit ScriptedAgent(std::vector<int> action_by_episode = {})
+      : action_by_episode_(std::move(action_by_episode)) {}
+
+  void on_episode_start() override { ++starts; }
+  int act(std::span<const float>) override {
+    const auto episode = static_cast<std::size_t>(starts - 1);
+    return episode < action_by_episode_.size() ? action_by_episode_[episode] : 1;
+  }
+  void observe(const Transition& transition) override { transitions.push_back(transition); }
+  void on_episode_end() override { ++ends; }
+
+  int starts = 0;
+  int ends = 0;
+  std::vector<Transition> transitions;  // their observations are not kept: spans of the loop's
+
+ private:
+  std::vector<int> action_by_episode_;
+};
+
+}  // namespace hdrl::testing
