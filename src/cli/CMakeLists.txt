@@ -6,8 +6,7 @@ add_executable(hdrl
   rollout_command.cpp
   envs_command.cpp
   eval_command.cpp
-  experiment_command.cpp
-  child_processes.cpp)
+  experiment_command.cpp)
 target_link_libraries(hdrl PRIVATE hdrl::hdrl CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   hdrl_warnings hdrl_arch)
 # build/<preset>/bin/hdrl: the one path the README and the scripts use.

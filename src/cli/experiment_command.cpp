@@ -7,28 +7,25 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <functional>
 #include <iostream>
 #include <iterator>
-#include <map>
 #include <memory>
-#include <numeric>
-#include <nlohmann/json.hpp>
 #include <optional>
-#include <set>
 #include <string>
 #include <thread>
-#include <tuple>
 #include <vector>
 
-#include "child_processes.hpp"
 #include "commands.hpp"
 #include "hdrl/agents/dqn/make_dqn_agent.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/experiment/aggregate.hpp"
+#include "hdrl/experiment/aggregate_json.hpp"
 #include "hdrl/experiment/experiment_spec.hpp"
 #include "hdrl/experiment/merge_aggregates.hpp"
+#include "hdrl/experiment/resume.hpp"
+#include "hdrl/experiment/trial_runner.hpp"
 #include "progress_line.hpp"
 
 namespace hdrl::cli {
@@ -50,27 +47,6 @@ struct ExperimentArgs {
   std::vector<std::string> merge;
 };
 
-// A trial's identity on disk: reused on a rerun only if it was run with the same arguments.
-nlohmann::json trial_identity(const Trial& trial) {
-  return {{"arguments", trial.train_arguments()}};
-}
-
-enum class TrialState { finished, pending };
-
-TrialState state_of(const fs::path& directory, const Trial& trial) {
-  const fs::path identity_file = directory / "trial.json";
-  if (!fs::exists(directory / "summary.json")) return TrialState::pending;
-  std::ifstream in(identity_file);
-  const nlohmann::json identity = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (identity != trial_identity(trial)) {
-    throw Error(fmt::format(
-        "'{}' holds a finished trial run with other settings than this experiment's: choose "
-        "another --out, or delete that directory to run it again",
-        directory.string()));
-  }
-  return TrialState::finished;
-}
-
 std::string label(const Trial& trial) {
   return fmt::format("{}{} {} seed {}", trial.variant == "default" ? "" : trial.variant + " ",
                      trial.algo, trial.env, trial.seed);
@@ -83,139 +59,38 @@ std::string duration(double seconds) {
   return fmt::format("{}h{:02}m", total / 3600, (total / 60) % 60);
 }
 
-// Time left, from the finished trials' durations: the same algorithm and environment if any
-// finished, else the same algorithm, else all of them.
-class Forecast {
- public:
-  void add(const Trial& trial, double seconds) {
-    by_key_[trial.algo + "/" + trial.env].push_back(seconds);
-    by_key_[trial.algo].push_back(seconds);
-    by_key_[""].push_back(seconds);
-  }
-  std::optional<double> expected(const Trial& trial) const {
-    for (const std::string& key : {trial.algo + "/" + trial.env, trial.algo, std::string()}) {
-      if (const auto found = by_key_.find(key); found != by_key_.end()) {
-        const auto& list = found->second;
-        return std::accumulate(list.begin(), list.end(), 0.0) / static_cast<double>(list.size());
-      }
-    }
-    return std::nullopt;
-  }
-
- private:
-  std::map<std::string, std::vector<double>> by_key_;
-};
-
-class Progress {
- public:
-  Progress(const std::vector<Trial>& pending, std::size_t finished_before, int jobs)
-      : pending_(pending), done_(finished_before), total_(finished_before + pending.size()),
-        jobs_(jobs), start_(std::chrono::steady_clock::now()) {}
-
-  void started(std::size_t index) { running_[index] = std::chrono::steady_clock::now(); }
-
-  void finished(std::size_t index, int exit_code, double seconds) {
-    running_.erase(index);
-    ++done_;
-    if (exit_code == 0) forecast_.add(pending_[index], seconds);
-    line_.print(fmt::format("[{}/{}] {} {} in {} · {}", done_, total_, label(pending_[index]),
-                            exit_code == 0 ? "done" : fmt::format("FAILED (exit {})", exit_code),
-                            duration(seconds), status()));
-  }
-
-  void tick() { line_.show(status()); }
-  void finish() { line_.finish(); }
-
- private:
-  std::string status() const {
-    const std::size_t left = total_ - done_ - running_.size();
-    return fmt::format("{} done, {} running, {} left · {} elapsed · {}", done_, running_.size(),
-                       left, duration(elapsed(start_)), time_left());
-  }
-
-  static double elapsed(std::chrono::steady_clock::time_point since) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-  }
-
-  std::string time_left() const {
-    double work = 0.0;
-    for (std::size_t i = 0; i < pending_.size(); ++i) {
-      const bool is_running = running_.contains(i);
-      const bool is_done = !is_running && i < next_unstarted();
-      if (is_done) continue;
-      const auto expected = forecast_.expected(pending_[i]);
-      if (!expected) return "time left unknown until a trial finishes";
-      work += is_running ? std::max(*expected - elapsed(running_.at(i)), 0.0) : *expected;
-    }
-    return fmt::format("about {} left", duration(work / jobs_));
-  }
-
-  // Trials start in order, so every index below the highest started one has started.
-  std::size_t next_unstarted() const {
-    return running_.empty() ? done_ - (total_ - pending_.size()) : running_.rbegin()->first + 1;
-  }
-
-  const std::vector<Trial>& pending_;
-  std::size_t done_;
-  std::size_t total_;
-  int jobs_;
-  std::chrono::steady_clock::time_point start_;
-  std::map<std::size_t, std::chrono::steady_clock::time_point> running_;
-  Forecast forecast_;
-  ProgressLine line_;
-};
-
-void write_identity(const fs::path& directory, const Trial& trial) {
-  fs::create_directories(directory);
-  std::ofstream out(directory / "trial.json", std::ios::trunc);
-  out << trial_identity(trial).dump(2) << '\n';
-  if (!out) throw Error(fmt::format("cannot write '{}'", (directory / "trial.json").string()));
+std::string status_text(const RunStatus& status) {
+  return fmt::format("{} done, {} running, {} left · {} elapsed · {}", status.done,
+                     status.running, status.left, duration(status.elapsed_seconds),
+                     status.seconds_left
+                         ? fmt::format("about {} left", duration(*status.seconds_left))
+                         : "time left unknown until a trial finishes");
 }
 
-std::string last_line(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::string last;
-  while (std::getline(in, line)) {
-    if (!line.empty()) last = line;
-  }
-  return last;
-}
-
-void run_trials(const std::vector<Trial>& pending, std::size_t finished_before, int jobs,
-                const fs::path& out) {
-  const fs::path self = fs::read_symlink("/proc/self/exe");
-  std::vector<ChildCommand> commands;
-  for (const Trial& trial : pending) {
-    const fs::path directory = out / trial.directory();
-    write_identity(directory, trial);
-    std::vector<std::string> arguments = trial.train_arguments();
-    // An unfinished trial starts over: trials are deterministic, so it ends as it would have.
-    arguments.insert(arguments.end(), {"--out", directory.string(), "--overwrite"});
-    commands.push_back({self, arguments, directory / "log.txt"});
-  }
-  Progress progress(pending, finished_before, jobs);
-  std::vector<std::string> failures;
-  ChildEvents events{
-      .started = [&](std::size_t index) { progress.started(index); },
+// One line per trial; on a terminal also a live line of the run's state below them.
+void run_with_progress(const std::vector<Trial>& pending, std::size_t finished_before, int jobs,
+                       const fs::path& out) {
+  ProgressLine line;
+  const TrialEvents events{
       .finished =
-          [&](std::size_t index, int exit_code, double seconds) {
-            progress.finished(index, exit_code, seconds);
-            if (exit_code != 0) {
-              failures.push_back(fmt::format("{}: {}", commands[index].log.string(),
-                                             last_line(commands[index].log)));
-            }
+          [&](const Trial& trial, int exit_code, double seconds, const RunStatus& status) {
+            line.print(fmt::format(
+                "[{}/{}] {} {} in {} · {}", status.done, status.total, label(trial),
+                exit_code == 0 ? "done" : fmt::format("FAILED (exit {})", exit_code),
+                duration(seconds), status_text(status)));
           },
-      .tick = isatty(STDOUT_FILENO) == 1 ? std::function<void()>([&] { progress.tick(); })
-                                         : std::function<void()>(),
+      .tick = isatty(STDOUT_FILENO) == 1
+                  ? std::function<void(const RunStatus&)>(
+                        [&](const RunStatus& status) { line.show(status_text(status)); })
+                  : std::function<void(const RunStatus&)>(),
   };
-  run_children(commands, jobs, events);
-  progress.finish();
-  if (!failures.empty()) {
-    throw Error(fmt::format("{} of {} trials failed (finished ones are kept; a rerun retries "
-                            "the rest):\n  {}",
-                            failures.size(), pending.size(), fmt::join(failures, "\n  ")));
+  try {
+    run_trials(fs::read_symlink("/proc/self/exe"), pending, finished_before, jobs, out, events);
+  } catch (const Error&) {
+    line.finish();
+    throw;
   }
+  line.finish();
 }
 
 void plot(const fs::path& out) {
@@ -231,29 +106,15 @@ void plot(const fs::path& out) {
   }
 }
 
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw Error(fmt::format("cannot read '{}'", file.string()));
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error(fmt::format("'{}' is not JSON: {}", file.string(), e.what()));
-  }
-}
-
-void print_results(const fs::path& out) {
-  std::ifstream in(out / "aggregate.json");
-  const nlohmann::json aggregate = nlohmann::json::parse(in);
-  for (const auto& group : aggregate["groups"]) {
-    const auto& metrics = group["metrics"];
-    std::string line = fmt::format("  {} {} {}:", group["variant"].get<std::string>(),
-                                   group["algo"].get<std::string>(),
-                                   group["env"].get<std::string>());
+void print_results(const Aggregate& aggregate) {
+  for (const GroupSummary& group : aggregate.groups) {
+    std::string line = fmt::format("  {} {} {}:", group.variant, group.algo, group.env);
     auto add = [&](const char* name, const char* format_label, double scale) {
-      if (!metrics.contains(name)) return;
-      const auto& m = metrics[name];
-      line += fmt::format(" {} {:.4g}", format_label, scale * m["mean"].get<double>());
-      if (!m["sd"].is_null()) line += fmt::format(" ± {:.3g}", scale * m["sd"].get<double>());
+      const auto found = group.metrics.find(name);
+      if (found == group.metrics.end()) return;
+      const Spread& spread = found->second.spread;
+      line += fmt::format(" {} {:.4g}", format_label, scale * spread.mean);
+      if (spread.sd) line += fmt::format(" ± {:.3g}", scale * *spread.sd);
     };
     add("final_return", "final return", 1.0);
     add("solved", "solved", 100.0);
@@ -265,32 +126,22 @@ void print_results(const fs::path& out) {
   }
 }
 
-// The trials of the configurations none of whose trials is pending: a configuration with
-// some seeds unfinished is left out whole, so that no mean is over fewer seeds than it says.
-// None is an error unless earlier aggregates are merged in.
+// The trials to aggregate with --finished-only. None is an error unless earlier aggregates are
+// merged in.
 std::vector<Trial> trials_of_finished_configurations(const ExperimentSpec& spec,
                                                   const std::vector<Trial>& trials,
                                                   const std::vector<Trial>& pending,
                                                   const fs::path& out, bool merging) {
-  auto configuration = [](const Trial& trial) {
-    return std::tuple(trial.variant, trial.algo, trial.env);
-  };
-  std::set<std::tuple<std::string, std::string, std::string>> unfinished;
-  std::set<std::tuple<std::string, std::string, std::string>> all;
-  for (const Trial& trial : pending) unfinished.insert(configuration(trial));
-  for (const Trial& trial : trials) all.insert(configuration(trial));
-  std::vector<Trial> finished;
-  std::copy_if(trials.begin(), trials.end(), std::back_inserter(finished),
-               [&](const Trial& trial) { return !unfinished.contains(configuration(trial)); });
-  if (finished.empty() && !merging) {
+  FinishedConfigurations finished = finished_configurations(trials, pending);
+  if (finished.trials.empty() && !merging) {
     throw Error(fmt::format("no configuration of experiment '{}' has finished all its trials in {}",
                             spec.name, out.string()));
   }
   std::cout << fmt::format(
       "experiment {}: aggregating the {} of {} configurations whose trials have all finished, "
       "in {} (aggregate.json lists the rest under left_out)\n",
-      spec.name, all.size() - unfinished.size(), all.size(), out.string());
-  return finished;
+      spec.name, finished.finished, finished.total, out.string());
+  return std::move(finished.trials);
 }
 
 // Said once, before any trial starts, rather than by every DQN trial as it fails.
@@ -325,10 +176,7 @@ void run(const ExperimentArgs& args) {
                                                (args.quick ? spec.name + "-quick" : spec.name);
 
   const std::vector<Trial> trials = spec.trials();
-  std::vector<Trial> pending;
-  for (const Trial& trial : trials) {
-    if (state_of(out / trial.directory(), trial) == TrialState::pending) pending.push_back(trial);
-  }
+  const std::vector<Trial> pending = pending_trials(trials, out);
   const std::vector<Trial> aggregated =
       args.finished_only
           ? trials_of_finished_configurations(spec, trials, pending, out, !args.merge.empty())
@@ -339,21 +187,21 @@ void run(const ExperimentArgs& args) {
                      spec.name, args.quick ? " (quick)" : "", trials.size(),
                      trials.size() - pending.size(), jobs, out.string())
               << std::flush;
-    run_trials(pending, trials.size() - pending.size(), jobs, out);
+    run_with_progress(pending, trials.size() - pending.size(), jobs, out);
   }
 
   std::vector<TrialResult> results;
   for (const Trial& trial : aggregated) results.push_back(read_trial_result(out, trial));
-  nlohmann::json combined = aggregate(spec, results, args.quick);
+  Aggregate combined = aggregate(spec, results, args.quick);
   for (const std::string& earlier : args.merge) {
-    const std::size_t before = combined["groups"].size();
-    combined = merge_aggregates(spec, std::move(combined), read_json(earlier), earlier);
+    const std::size_t before = combined.groups.size();
+    combined = merge_aggregates(spec, std::move(combined), read_aggregate(earlier), earlier);
     std::cout << fmt::format("merged {} configurations' results from {}\n",
-                             combined["groups"].size() - before, earlier);
+                             combined.groups.size() - before, earlier);
   }
   fs::create_directories(out);
   write_aggregate(combined, spec, results, out);
-  print_results(out);
+  print_results(combined);
   if (args.plot && !spec.plots.empty()) plot(out);
   std::cout << fmt::format("wrote {}/aggregate.csv, aggregate.json, curves.csv{}\n", out.string(),
                            args.plot && !spec.plots.empty() ? " and the plots" : "");

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "hdrl/error.hpp"
+#include "hdrl/experiment/aggregate_json.hpp"
 #include "hdrl/experiment/statistics.hpp"
 #include "hdrl/run/moving_average.hpp"
 #include "hdrl/run/run_recorder.hpp"
@@ -80,20 +81,6 @@ std::map<std::string, double> trial_metrics(const TrialResult& result) {
   return metrics;
 }
 
-nlohmann::json optional_number(const std::optional<double>& value) {
-  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
-}
-
-nlohmann::json spread_json(const std::vector<double>& values) {
-  const Spread spread = spread_of(values);
-  return {{"n", spread.n},
-          {"mean", spread.mean},
-          {"sd", optional_number(spread.sd)},
-          {"ci95", {optional_number(spread.ci95_low), optional_number(spread.ci95_high)}},
-          {"median", spread.median},
-          {"values", values}};
-}
-
 struct Group {
   const Variant* variant;
   std::string algo;
@@ -144,8 +131,8 @@ std::vector<double> speedups(const Group& group, const std::vector<Group>& group
   return ratios;
 }
 
-nlohmann::json group_json(const Group& group, const std::vector<Group>& groups,
-                          const std::string& baseline) {
+GroupSummary summary_of(const Group& group, const std::vector<Group>& groups,
+                        const std::string& baseline) {
   std::map<std::string, std::vector<double>> values;
   for (const TrialResult* trial : group.trials) {
     for (const auto& [name, value] : trial_metrics(*trial)) values[name].push_back(value);
@@ -155,35 +142,35 @@ nlohmann::json group_json(const Group& group, const std::vector<Group>& groups,
       values["speedup"] = std::move(ratios);
     }
   }
-  nlohmann::json metrics = nlohmann::json::object();
-  for (const auto& [name, list] : values) metrics[name] = spread_json(list);
-  std::vector<std::uint64_t> seeds;
-  for (const TrialResult* trial : group.trials) seeds.push_back(trial->trial.seed);
-  return {{"variant", group.variant->name},
-          {"value", group.variant->value ? nlohmann::json(*group.variant->value)
-                                         : nlohmann::json(nullptr)},
-          {"algo", group.algo},
-          {"env", group.env},
-          {"trials", group.trials.size()},
-          {"seeds", seeds},
-          {"metrics", metrics}};
+  GroupSummary summary{.variant = group.variant->name,
+                       .value = group.variant->value,
+                       .algo = group.algo,
+                       .env = group.env,
+                       .seeds = {},
+                       .metrics = {}};
+  for (const TrialResult* trial : group.trials) summary.seeds.push_back(trial->trial.seed);
+  for (auto& [name, list] : values) {
+    const Spread spread = spread_of(list);
+    summary.metrics[name] = {spread, std::move(list)};
+  }
+  return summary;
 }
 
-std::string csv_number(const nlohmann::json& value) {
-  return value.is_null() ? std::string() : fmt::format("{:.6g}", value.get<double>());
+std::string csv_number(const std::optional<double>& value) {
+  return value ? fmt::format("{:.6g}", *value) : std::string();
 }
 
-std::string aggregate_csv(const nlohmann::json& aggregate) {
+std::string aggregate_csv(const Aggregate& aggregate) {
   std::ostringstream out;
   out << "variant,value,algo,env,metric,n,mean,sd,ci95_low,ci95_high,median\n";
-  for (const auto& group : aggregate["groups"]) {
-    for (const auto& [name, spread] : group["metrics"].items()) {
-      out << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", group["variant"].get<std::string>(),
-                         csv_number(group["value"]), group["algo"].get<std::string>(),
-                         group["env"].get<std::string>(), name, spread["n"].get<int>(),
-                         csv_number(spread["mean"]), csv_number(spread["sd"]),
-                         csv_number(spread["ci95"][0]), csv_number(spread["ci95"][1]),
-                         csv_number(spread["median"]));
+  for (const auto& group : aggregate.groups) {
+    for (const auto& [name, metric] : group.metrics) {
+      const Spread& spread = metric.spread;
+      out << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", group.variant,
+                         csv_number(group.value), group.algo, group.env, name, spread.n,
+                         csv_number(spread.mean), csv_number(spread.sd),
+                         csv_number(spread.ci95_low), csv_number(spread.ci95_high),
+                         csv_number(spread.median));
     }
   }
   return out.str();
@@ -211,9 +198,8 @@ std::string curves_csv(const std::vector<Group>& groups) {
       const Spread spread = spread_of(values);
       out << fmt::format("{},{},{},{},{},{:.6g},{},{},{},{:.6g}\n", group.variant->name,
                          group.algo, group.env, e + 1, spread.n, spread.mean,
-                         csv_number(optional_number(spread.sd)),
-                         csv_number(optional_number(spread.ci95_low)),
-                         csv_number(optional_number(spread.ci95_high)),
+                         csv_number(spread.sd), csv_number(spread.ci95_low),
+                         csv_number(spread.ci95_high),
                          wall / static_cast<double>(spread.n));
     }
   }
@@ -261,11 +247,10 @@ std::vector<double> moving_average_curve(const std::vector<double>& returns) {
   return curve;
 }
 
-nlohmann::json configurations(const ExperimentSpec& spec) {
-  nlohmann::json list = nlohmann::json::array();
+std::vector<Configuration> configurations(const ExperimentSpec& spec) {
+  std::vector<Configuration> list;
   for (const Trial& trial : spec.trials()) {
-    const nlohmann::json configuration = {
-        {"variant", trial.variant}, {"algo", trial.algo}, {"env", trial.env}};
+    const Configuration configuration{trial.variant, trial.algo, trial.env};
     if (std::find(list.begin(), list.end(), configuration) == list.end()) {
       list.push_back(configuration);
     }
@@ -273,16 +258,12 @@ nlohmann::json configurations(const ExperimentSpec& spec) {
   return list;
 }
 
-bool is_group_of(const nlohmann::json& group, const nlohmann::json& configuration) {
-  return group.at("variant") == configuration.at("variant") &&
-         group.at("algo") == configuration.at("algo") && group.at("env") == configuration.at("env");
-}
-
-nlohmann::json left_out(const ExperimentSpec& spec, const nlohmann::json& groups) {
-  nlohmann::json missing = nlohmann::json::array();
+std::vector<Configuration> left_out(const ExperimentSpec& spec,
+                                    const std::vector<GroupSummary>& groups) {
+  std::vector<Configuration> missing;
   for (const auto& configuration : configurations(spec)) {
-    if (std::none_of(groups.begin(), groups.end(), [&](const nlohmann::json& group) {
-          return is_group_of(group, configuration);
+    if (std::none_of(groups.begin(), groups.end(), [&](const GroupSummary& group) {
+          return group.configuration() == configuration;
         })) {
       missing.push_back(configuration);
     }
@@ -290,25 +271,33 @@ nlohmann::json left_out(const ExperimentSpec& spec, const nlohmann::json& groups
   return missing;
 }
 
-nlohmann::json aggregate(const ExperimentSpec& spec, const std::vector<TrialResult>& results,
-                         bool quick) {
+Aggregate aggregate(const ExperimentSpec& spec, const std::vector<TrialResult>& results,
+                    bool quick) {
   const std::vector<Group> groups = group_results(spec, results);
-  nlohmann::json json = {
-      {"experiment", spec.name}, {"description", spec.description}, {"quick", quick},
-      {"seeds", spec.seeds},     {"variable", spec.variable},       {"baseline", spec.baseline},
-      {"plots", spec.plots},     {"algos", spec.algos},             {"envs", spec.envs},
-      {"groups", nlohmann::json::array()}};
-  if (spec.episodes) json["episodes"] = *spec.episodes;
-  if (spec.steps) json["steps"] = *spec.steps;
-  if (spec.solve) json["solve"] = {{"return", spec.solve->min_return}, {"count", spec.solve->count}};
-  for (const auto& group : groups) json["groups"].push_back(group_json(group, groups, spec.baseline));
-  json["left_out"] = left_out(spec, json["groups"]);
-  return json;
+  Aggregate aggregate{.experiment = spec.name,
+                      .description = spec.description,
+                      .quick = quick,
+                      .seeds = spec.seeds,
+                      .episodes = spec.episodes,
+                      .steps = spec.steps,
+                      .solve = spec.solve,
+                      .variable = spec.variable,
+                      .baseline = spec.baseline,
+                      .plots = spec.plots,
+                      .algos = spec.algos,
+                      .envs = spec.envs,
+                      .groups = {},
+                      .left_out = {}};
+  for (const auto& group : groups) {
+    aggregate.groups.push_back(summary_of(group, groups, spec.baseline));
+  }
+  aggregate.left_out = left_out(spec, aggregate.groups);
+  return aggregate;
 }
 
-void write_aggregate(const nlohmann::json& aggregate, const ExperimentSpec& spec,
+void write_aggregate(const Aggregate& aggregate, const ExperimentSpec& spec,
                      const std::vector<TrialResult>& results, const fs::path& directory) {
-  write_atomically(directory / "aggregate.json", aggregate.dump(2) + "\n");
+  write_atomically(directory / "aggregate.json", to_json(aggregate).dump(2) + "\n");
   write_atomically(directory / "aggregate.csv", aggregate_csv(aggregate));
   write_atomically(directory / "curves.csv", curves_csv(group_results(spec, results)));
 }

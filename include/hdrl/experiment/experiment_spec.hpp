@@ -24,6 +24,8 @@ struct Variant {
 struct SolveRule {
   double min_return = 0.0;
   long long count = 0;
+
+  friend bool operator==(const SolveRule&, const SolveRule&) = default;
 };
 
 struct Trial {

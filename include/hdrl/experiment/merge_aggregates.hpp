@@ -6,20 +6,20 @@
 // the earlier one's; where both hold a group, their per-seed results must agree (trials are
 // deterministic), so a merge can never mix two builds' or two settings' numbers unseen.
 
-#include <nlohmann/json.hpp>
 #include <string>
 
+#include "hdrl/experiment/aggregate.hpp"
 #include "hdrl/experiment/experiment_spec.hpp"
 
 namespace hdrl {
 
-// `newer` and `earlier` are aggregates of `spec` (the output of aggregate()); `source` names
-// where `earlier` came from, for messages. The result has newer's groups, then earlier's for
-// the configurations newer lacks, in the experiment's order, and left_out recomputed. Throws
-// hdrl::Error if the two were run with other sizes (seeds, episodes, stopping rule, --quick) or
-// disagree on a result other than a time, and for an experiment whose plots need the
-// learning curves, which an aggregate does not carry.
-nlohmann::json merge_aggregates(const ExperimentSpec& spec, nlohmann::json newer,
-                                const nlohmann::json& earlier, const std::string& source);
+// `newer` and `earlier` are aggregates of `spec`; `source` names where `earlier` came from,
+// for messages. The result has newer's groups, then earlier's for the configurations newer
+// lacks, in the experiment's order, and left_out recomputed. Throws hdrl::Error if the two
+// were run with other sizes (seeds, episodes, stopping rule, --quick) or disagree on a result
+// other than a time, and for an experiment whose plots need the learning curves, which an
+// aggregate does not carry.
+Aggregate merge_aggregates(const ExperimentSpec& spec, Aggregate newer, const Aggregate& earlier,
+                           const std::string& source);
 
 }  // namespace hdrl

@@ -15,6 +15,8 @@ struct Spread {
   std::optional<double> sd;         // undefined for one value
   std::optional<double> ci95_low;   // mean -+ t(0.975, n - 1) * sd / sqrt(n)
   std::optional<double> ci95_high;
+
+  friend bool operator==(const Spread&, const Spread&) = default;
 };
 
 // Throws hdrl::Error for no values.

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace hdrl::cli {
+namespace hdrl {
 
 struct ChildCommand {
   std::filesystem::path program;
@@ -27,4 +27,4 @@ struct ChildEvents {
 
 void run_children(const std::vector<ChildCommand>& commands, int jobs, const ChildEvents& events);
 
-}  // namespace hdrl::cli
+}  // namespace hdrl

@@ -1,4 +1,4 @@
-#include "child_processes.hpp"
+#include "hdrl/experiment/child_processes.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -18,7 +18,7 @@
 
 extern char** environ;
 
-namespace hdrl::cli {
+namespace hdrl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -125,4 +125,4 @@ void run_children(const std::vector<ChildCommand>& commands, int jobs, const Chi
   }
 }
 
-}  // namespace hdrl::cli
+}  // namespace hdrl

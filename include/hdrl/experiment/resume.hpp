@@ -1,0 +1,34 @@
+#pragma once
+
+// An experiment's output directory across sittings. Each trial's directory records the
+// arguments it runs with (trial.json) before it starts, and its summary.json once it has
+// finished: a rerun skips the trials that finished with the same arguments, starts the others
+// over, and refuses a directory whose finished trials were run with other ones.
+
+#include <cstddef>
+#include <filesystem>
+#include <vector>
+
+#include "hdrl/experiment/experiment_spec.hpp"
+
+namespace hdrl {
+
+// The trials of `trials` that have not finished in `out`, in their order. Throws hdrl::Error
+// for a finished trial that was run with other arguments.
+std::vector<Trial> pending_trials(const std::vector<Trial>& trials,
+                                  const std::filesystem::path& out);
+
+// Records, before it runs, the arguments of `trial` in its directory below `out`.
+void write_trial_identity(const std::filesystem::path& out, const Trial& trial);
+
+// The trials of the configurations none of whose trials is pending: a configuration with
+// some seeds unfinished is left out whole, so that no mean is over fewer seeds than it says.
+struct FinishedConfigurations {
+  std::vector<Trial> trials;
+  std::size_t finished = 0;  // configurations
+  std::size_t total = 0;
+};
+FinishedConfigurations finished_configurations(const std::vector<Trial>& trials,
+                                               const std::vector<Trial>& pending);
+
+}  // namespace hdrl

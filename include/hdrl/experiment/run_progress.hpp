@@ -1,0 +1,66 @@
+#pragma once
+
+// Where a run of an experiment's trials stands, for a progress display: how many trials are
+// done, running and left, and a forecast of the time left.
+
+#include <chrono>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hdrl/experiment/experiment_spec.hpp"
+
+namespace hdrl {
+
+struct RunStatus {
+  std::size_t done = 0;  // the trials finished before this run among them
+  std::size_t total = 0;
+  std::size_t running = 0;
+  std::size_t left = 0;  // not started
+  double elapsed_seconds = 0.0;
+  std::optional<double> seconds_left;  // unknown until a trial of this run has finished
+};
+
+// A trial's expected time, from the finished trials' times: the mean of those of the same
+// algorithm and environment if any finished, else of the same algorithm, else of all of them.
+class Forecast {
+ public:
+  void add(const Trial& trial, double seconds);
+  std::optional<double> expected(const Trial& trial) const;
+
+ private:
+  std::map<std::string, std::vector<double>> by_key_;
+};
+
+// Follows the trials of `pending` as they start, in their order, and end. Times are passed in,
+// so that the arithmetic of the forecast can be checked without a clock.
+class RunProgress {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  RunProgress(std::vector<Trial> pending, std::size_t finished_before, int jobs,
+              Clock::time_point start);
+
+  void started(std::size_t index, Clock::time_point at);
+  // exit_code 0 is a finished trial; a failed one does not feed the forecast.
+  void finished(std::size_t index, int exit_code, double seconds);
+
+  // The time left is the expected time of every trial not started and the expected rest of
+  // every running one, shared among the jobs.
+  RunStatus status(Clock::time_point now) const;
+
+ private:
+  std::size_t next_unstarted() const;
+
+  std::vector<Trial> pending_;
+  std::size_t done_;
+  std::size_t total_;
+  int jobs_;
+  Clock::time_point start_;
+  std::map<std::size_t, Clock::time_point> running_;
+  Forecast forecast_;
+};
+
+}  // namespace hdrl

@@ -1,0 +1,69 @@
+#include "hdrl/experiment/trial_runner.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <string>
+
+#include "hdrl/error.hpp"
+#include "hdrl/experiment/child_processes.hpp"
+#include "hdrl/experiment/resume.hpp"
+
+namespace hdrl {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = RunProgress::Clock;
+
+std::string last_line(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::string last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+}  // namespace
+
+void run_trials(const fs::path& program, const std::vector<Trial>& pending,
+                std::size_t finished_before, int jobs, const fs::path& out,
+                const TrialEvents& events) {
+  std::vector<ChildCommand> commands;
+  for (const Trial& trial : pending) {
+    write_trial_identity(out, trial);
+    const fs::path directory = out / trial.directory();
+    std::vector<std::string> arguments = trial.train_arguments();
+    // An unfinished trial starts over: trials are deterministic, so it ends as it would have.
+    arguments.insert(arguments.end(), {"--out", directory.string(), "--overwrite"});
+    commands.push_back({program, arguments, directory / "log.txt"});
+  }
+  RunProgress progress(pending, finished_before, jobs, Clock::now());
+  std::vector<std::string> failures;
+  const ChildEvents child_events{
+      .started = [&](std::size_t index) { progress.started(index, Clock::now()); },
+      .finished =
+          [&](std::size_t index, int exit_code, double seconds) {
+            progress.finished(index, exit_code, seconds);
+            if (events.finished) {
+              events.finished(pending[index], exit_code, seconds, progress.status(Clock::now()));
+            }
+            if (exit_code != 0) {
+              failures.push_back(fmt::format("{}: {}", commands[index].log.string(),
+                                             last_line(commands[index].log)));
+            }
+          },
+      .tick = events.tick ? std::function<void()>(
+                                [&] { events.tick(progress.status(Clock::now())); })
+                          : std::function<void()>(),
+  };
+  run_children(commands, jobs, child_events);
+  if (!failures.empty()) {
+    throw Error(fmt::format("{} of {} trials failed (finished ones are kept; a rerun retries "
+                            "the rest):\n  {}",
+                            failures.size(), pending.size(), fmt::join(failures, "\n  ")));
+  }
+}
+
+}  // namespace hdrl
