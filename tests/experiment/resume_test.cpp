@@ -1,0 +1,98 @@
+// Which trials a rerun of an experiment skips, starts over or refuses, from what their
+// directories hold.
+
+#include "hdrl/experiment/resume.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "../support/scratch_directory.hpp"
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// Two configurations of two seeds each.
+std::vector<Trial> two_by_two() {
+  std::vector<Trial> trials;
+  for (const char* algo : {"qhd", "bqhd"}) {
+    for (std::uint64_t seed = 0; seed < 2; ++seed) {
+      trials.push_back({.variant = "default",
+                        .algo = algo,
+                        .env = "Chain-10",
+                        .seed = seed,
+                        .episodes = 50,
+                        .steps = std::nullopt,
+                        .solve = std::nullopt});
+    }
+  }
+  return trials;
+}
+
+class TrialDirectories : public testing::ScratchDirectoryTest {
+ protected:
+  // What a trial's directory holds once `hdrl train` has finished it.
+  void finish(const Trial& trial) const {
+    write_trial_identity(dir_, trial);
+    std::ofstream(dir_ / trial.directory() / "summary.json") << "{}";
+  }
+};
+
+TEST_F(TrialDirectories, HasEveryTrialPendingBeforeAnyRan) {
+  EXPECT_EQ(pending_trials(two_by_two(), dir_).size(), 4U);
+}
+
+TEST_F(TrialDirectories, SkipsTheFinishedTrialsAndKeepsTheOthersInOrder) {
+  const std::vector<Trial> trials = two_by_two();
+  finish(trials[0]);
+  finish(trials[2]);
+  const std::vector<Trial> pending = pending_trials(trials, dir_);
+  ASSERT_EQ(pending.size(), 2U);
+  EXPECT_EQ(pending[0].directory(), trials[1].directory());
+  EXPECT_EQ(pending[1].directory(), trials[3].directory());
+}
+
+TEST_F(TrialDirectories, StartsOverATrialThatBeganButDidNotFinish) {
+  const std::vector<Trial> trials = two_by_two();
+  write_trial_identity(dir_, trials[0]);
+  EXPECT_TRUE(fs::exists(dir_ / trials[0].directory() / "trial.json"));
+  EXPECT_EQ(pending_trials(trials, dir_).size(), 4U);
+}
+
+TEST_F(TrialDirectories, RefusesAFinishedTrialRunWithOtherSettings) {
+  std::vector<Trial> trials = two_by_two();
+  finish(trials[1]);
+  trials[1].episodes = 400;  // the same directory, other arguments
+  try {
+    pending_trials(trials, dir_);
+    FAIL() << "a trial of other settings was taken as finished";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr((dir_ / trials[1].directory()).string()));
+    EXPECT_THAT(e.what(), HasSubstr("holds a finished trial run with other settings"));
+  }
+}
+
+TEST(FinishedConfigurations, LeaveOutWholeAConfigurationWithASeedPending) {
+  const std::vector<Trial> trials = two_by_two();
+  const FinishedConfigurations finished = finished_configurations(trials, {trials[3]});
+  EXPECT_EQ(finished.finished, 1U);
+  EXPECT_EQ(finished.total, 2U);
+  ASSERT_EQ(finished.trials.size(), 2U);
+  for (const Trial& trial : finished.trials) EXPECT_EQ(trial.algo, "qhd");
+}
+
+TEST(FinishedConfigurations, AreNoneWhileEveryConfigurationHasAPendingSeed) {
+  const std::vector<Trial> trials = two_by_two();
+  const FinishedConfigurations finished = finished_configurations(trials, {trials[0], trials[2]});
+  EXPECT_EQ(finished.finished, 0U);
+  EXPECT_TRUE(finished.trials.empty());
+}
+
+}  // namespace
+}  // namespace hdrl

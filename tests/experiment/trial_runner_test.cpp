@@ -1,0 +1,89 @@
+// Running an experiment's pending trials as child processes, with a stand-in for the hdrl
+// command: the arguments each gets, what it leaves in its directory, the progress reported and
+// the failures named.
+
+#include "hdrl/experiment/trial_runner.hpp"
+
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "../support/scratch_directory.hpp"
+#include "hdrl/error.hpp"
+#include "hdrl/experiment/resume.hpp"
+
+namespace hdrl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+Trial chain_trial(std::uint64_t seed) {
+  return {.variant = "default",
+          .algo = "qhd",
+          .env = "Chain-10",
+          .seed = seed,
+          .episodes = 50,
+          .steps = std::nullopt,
+          .solve = std::nullopt};
+}
+
+const std::vector<Trial> kTrials{chain_trial(0), chain_trial(1)};
+
+class TrialRunner : public testing::ScratchDirectoryTest {};
+
+TEST_F(TrialRunner, RunsTheCommandWithEachTrialsArgumentsAndDirectory) {
+  run_trials("/bin/echo", kTrials, 0, 2, dir_, {});
+  for (const Trial& trial : kTrials) {
+    const fs::path directory = dir_ / trial.directory();
+    EXPECT_EQ(read(directory / "log.txt"),
+              fmt::format("{} --out {} --overwrite\n", fmt::join(trial.train_arguments(), " "),
+                          directory.string()));
+    EXPECT_TRUE(fs::exists(directory / "trial.json"));
+  }
+}
+
+TEST_F(TrialRunner, RecordsTheIdentityThatARerunChecks) {
+  run_trials("/bin/true", kTrials, 0, 1, dir_, {});
+  for (const Trial& trial : kTrials) {
+    std::ofstream(dir_ / trial.directory() / "summary.json") << "{}";  // as `hdrl train` would
+  }
+  EXPECT_TRUE(pending_trials(kTrials, dir_).empty());
+}
+
+TEST_F(TrialRunner, ReportsEachTrialAsItEndsCountingThoseFinishedBefore) {
+  std::vector<std::size_t> done;
+  const TrialEvents events{
+      .finished =
+          [&](const Trial& trial, int exit_code, double, const RunStatus& status) {
+            EXPECT_EQ(exit_code, 0) << trial.seed;
+            EXPECT_EQ(status.total, 5U);
+            done.push_back(status.done);
+          },
+      .tick = {},
+  };
+  run_trials("/bin/true", kTrials, 3, 1, dir_, events);
+  EXPECT_EQ(done, (std::vector<std::size_t>{4, 5}));
+}
+
+TEST_F(TrialRunner, NamesTheLogOfEveryFailedTrialOnceAllHaveEnded) {
+  int ended = 0;
+  const TrialEvents events{.finished = [&](const Trial&, int, double, const RunStatus&) { ++ended; },
+                           .tick = {}};
+  try {
+    run_trials("/bin/false", kTrials, 0, 1, dir_, events);
+    FAIL() << "failed trials went unreported";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("2 of 2 trials failed"));
+    for (const Trial& trial : kTrials) {
+      EXPECT_THAT(e.what(), HasSubstr((dir_ / trial.directory() / "log.txt").string()));
+    }
+  }
+  EXPECT_EQ(ended, 2);
+}
+
+}  // namespace
+}  // namespace hdrl
