@@ -247,6 +247,12 @@ std::vector<double> moving_average_curve(const std::vector<double>& returns) {
   return curve;
 }
 
+std::string name_of(const Configuration& configuration) {
+  return fmt::format("{}{} on {}",
+                     configuration.variant == "default" ? "" : configuration.variant + " ",
+                     configuration.algo, configuration.env);
+}
+
 std::vector<Configuration> configurations(const ExperimentSpec& spec) {
   std::vector<Configuration> list;
   for (const Trial& trial : spec.trials()) {

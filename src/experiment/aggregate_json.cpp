@@ -66,12 +66,6 @@ nlohmann::json group_json(const GroupSummary& group) {
           {"metrics", metrics}};
 }
 
-std::string group_name(const nlohmann::json& group) {
-  const std::string variant = group["variant"].get<std::string>();
-  return fmt::format("{}{} on {}", variant == "default" ? "" : variant + " ",
-                     group["algo"].get<std::string>(), group["env"].get<std::string>());
-}
-
 // What aggregate.csv and the plots read of a group, so that a damaged file is named here rather
 // than failing later.
 void require_group_shape(const nlohmann::json& group) {
@@ -81,8 +75,9 @@ void require_group_shape(const nlohmann::json& group) {
   if (!group.contains("value") || !group.at("seeds").is_array() || !group.at("metrics").is_object()) {
     throw Error("a group lacks its value, seeds or metrics");
   }
+  const std::string name = name_of(configuration_from_json(group));
   if (group.at("trials") != group["seeds"].size()) {
-    throw Error(fmt::format("{}'s trials are not as many as its seeds", group_name(group)));
+    throw Error(fmt::format("{}'s trials are not as many as its seeds", name));
   }
   for (const auto& [metric, spread] : group.at("metrics").items()) {
     const bool well_formed =
@@ -90,7 +85,7 @@ void require_group_shape(const nlohmann::json& group) {
         (spread.at("sd").is_number() || spread.at("sd").is_null()) &&
         spread.at("ci95").is_array() && spread.at("ci95").size() == 2 &&
         spread.at("median").is_number() && spread.at("values").is_array();
-    if (!well_formed) throw Error(fmt::format("{}'s {} is not a spread", group_name(group), metric));
+    if (!well_formed) throw Error(fmt::format("{}'s {} is not a spread", name, metric));
   }
 }
 

@@ -22,11 +22,6 @@ bool is_time(const std::string& metric) {
   return std::find(kTimeMetrics.begin(), kTimeMetrics.end(), metric) != kTimeMetrics.end();
 }
 
-std::string group_name(const GroupSummary& group) {
-  return fmt::format("{}{} on {}", group.variant == "default" ? "" : group.variant + " ",
-                     group.algo, group.env);
-}
-
 // Compared as aggregate.json has them, so that a message shows each as the file does.
 void require_same_sizes(const Aggregate& newer, const Aggregate& earlier,
                         const std::string& source) {
@@ -64,7 +59,7 @@ void require_agreement(const GroupSummary& newer, const GroupSummary& earlier,
         throw Error(fmt::format(
             "{}: {} seed {} has {} = {}, this run has {}: the trials differ (another build or "
             "other settings), so they cannot be merged",
-            source, group_name(newer), newer.seeds[i], metric, nlohmann::json(theirs).dump(),
+            source, name_of(newer.configuration()), newer.seeds[i], metric, nlohmann::json(theirs).dump(),
             nlohmann::json(values[i]).dump()));
       }
     }

@@ -35,6 +35,9 @@ struct Configuration {
   friend bool operator==(const Configuration&, const Configuration&) = default;
 };
 
+// "VARIANT ALGO on ENV", the default variant unnamed: a configuration in messages.
+std::string name_of(const Configuration& configuration);
+
 // One metric of a group: its spread over the seeds, and its value for each (in the order of
 // the group's seeds; a seed without a value, such as an unsolved run's solved episode, is
 // left out).
