@@ -8,6 +8,8 @@ namespace hdrl {
 struct SolveRule {
   double min_return = 0.0;
   long long count = 0;
+
+  friend bool operator==(const SolveRule&, const SolveRule&) = default;
 };
 
 }  // namespace hdrl
