@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hdrl/agents/dqn/dqn_agent.hpp"
+#include "hdrl/algorithms.hpp"
 
 namespace hdrl {
 namespace {

@@ -13,36 +13,56 @@
 #include <variant>
 #include <vector>
 
+#include "hdrl/choices.hpp"
+
 namespace hdrl {
 
-struct Config {
-  int dim = 2000;
+// What every learning agent has: the ensemble, the replay buffer, the TD update's step and
+// discount, the step schedule (train, target copy, acting member) and epsilon-greedy acting.
+struct CommonConfig {
   int ensemble_size = 10;
   double prior_scale = 5.0;
   double mask_prob = 1.0;
-  std::string model_init = "normal";
-  bool bias_phase = true;
-  std::string resample = "episode";
+  Resample resample = Resample::episode;
   double learning_rate = 0.05;
   double gamma = 0.99;
   int batch_size = 32;
   int train_every = 1;
   int target_sync = 100;
-  std::string target_sync_unit = "steps";
+  SyncUnit target_sync_unit = SyncUnit::steps;
   int replay_capacity = 100000;
   double epsilon_start = 0.0;
   int epsilon_decay = 10000;
   double epsilon_min = 0.0;
-  std::vector<double> obs_scale;            // empty: observations are encoded as they are
-  std::vector<int> hidden_sizes{128, 256};  // the DQNs' hidden layers (spec section 5)
-  int threads = 1;                          // the DQNs' LibTorch threads
-  // The HDC agent's edge optimisations (spec section 4, the paper's Table 1), each a switch for
-  // the ablation; the defaults are the optimised agent.
+
+  bool operator==(const CommonConfig&) const = default;
+};
+
+// The HDC agent's own keys: the encoder, the model and its edge optimisations (spec section 4,
+// the paper's Table 1), each a switch for the ablation; the defaults are the optimised agent.
+struct HdcConfig {
+  int dim = 2000;
+  ModelInit model_init = ModelInit::normal;
+  bool bias_phase = true;
+  std::vector<double> obs_scale;  // empty: observations are encoded as they are
   bool pre_encode = false;
   bool batch_encode = true;
-  std::string mask_draw = "step";
+  MaskDraw mask_draw = MaskDraw::per_transition;
   bool stacked = true;
 
+  bool operator==(const HdcConfig&) const = default;
+};
+
+// The DQNs' own keys.
+struct DqnConfig {
+  std::vector<int> hidden_sizes{128, 256};  // hidden layers (spec section 5)
+  int threads = 1;                          // LibTorch's threads
+
+  bool operator==(const DqnConfig&) const = default;
+};
+
+// A run's whole config; each agent reads the common part and its own.
+struct Config : CommonConfig, HdcConfig, DqnConfig {
   bool operator==(const Config&) const = default;
 };
 
@@ -54,30 +74,24 @@ struct Range {
   bool high_open = false;
 };
 
+// A key's member of Config (of one of its sections: the pointers convert to Config's).
 using ConfigField =
-    std::variant<int Config::*, double Config::*, bool Config::*, std::string Config::*,
+    std::variant<int Config::*, double Config::*, bool Config::*, ModelInit Config::*,
+                 Resample Config::*, SyncUnit Config::*, MaskDraw Config::*,
                  std::vector<double> Config::*, std::vector<int> Config::*>;
 
 struct ConfigKey {
   std::string_view name;
   ConfigField field;
   std::string_view meaning;
-  std::variant<std::monostate, Range, std::vector<std::string_view>> allowed;
+  std::variant<std::monostate, Range> allowed{};  // a choice's values are its type's
 };
 
 const std::vector<ConfigKey>& config_keys();
 
-// The HDC algorithms and their presets over the defaults (spec sections 2, 3 and 8).
-const std::vector<std::string_view>& hdc_algorithms();
-// The DQN baselines (spec section 5); only a build with LibTorch can run them.
-const std::vector<std::string_view>& dqn_algorithms();
-// Every name --algo accepts, HDC first, for help texts and errors.
-const std::vector<std::string_view>& all_algorithms();
-Config preset_for(std::string_view algorithm);  // throws hdrl::Error for an unknown name
-
 // Overrides one key from its text form, as --set writes it ("0.5", "true", "normal",
-// "2,2,20,3", "128,256"). Throws hdrl::Error naming the key for an unknown key or an unparsable
-// value.
+// "2,2,20,3", "128,256"). Throws hdrl::Error naming the key for an unknown key, an unparsable
+// value or a name that is none of its choices.
 void set_key(Config& config, std::string_view key, std::string_view value);
 // "key=value", as given to --set.
 void apply_assignment(Config& config, std::string_view assignment);
@@ -85,7 +99,8 @@ void apply_assignment(Config& config, std::string_view assignment);
 void apply_toml_file(Config& config, const std::filesystem::path& path);
 void apply_toml_text(Config& config, std::string_view text, std::string_view source_name);
 
-// Throws hdrl::Error naming the first key whose value is out of its range.
+// Throws hdrl::Error naming the first key whose value is out of its range (a choice is checked
+// as it is read).
 void validate(const Config& config);
 
 nlohmann::json to_json(const Config& config);

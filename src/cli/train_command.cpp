@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "env_options.hpp"
 #include "hdrl/agents/make_agent.hpp"
+#include "hdrl/algorithms.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"

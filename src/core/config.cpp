@@ -4,11 +4,11 @@
 #include <fmt/ranges.h>
 #include <toml++/toml.h>
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <type_traits>
 #include <nlohmann/json.hpp>
 
 #include "hdrl/error.hpp"
@@ -24,7 +24,6 @@ struct Overloaded : Ts... {
 };
 
 std::vector<ConfigKey> make_keys() {
-  using Choices = std::vector<std::string_view>;
   return {
       {"dim", &Config::dim, "HDC: hypervector dimensionality D", Range{1, 1 << 20}},
       {"ensemble_size", &Config::ensemble_size,
@@ -37,13 +36,12 @@ std::vector<ConfigKey> make_keys() {
       {"mask_prob", &Config::mask_prob, "p, Bernoulli probability of the bootstrap mask",
        Range{0, 1, true, false}},
       {"model_init", &Config::model_init,
-       "HDC: initial model hypervectors, N(0,1) entries or zeros", Choices{"normal", "zero"}},
+       "HDC: initial model hypervectors, N(0,1) entries or zeros"},
       {"bias_phase", &Config::bias_phase,
        "HDC: the encoder's fixed random phase offset b ~ U[0, 2pi)", std::monostate{}},
       {"resample", &Config::resample,
        "when the acting sub-model is re-drawn: every step (TQHD, TDQN) or every episode (BQHD, "
-       "BDQN)",
-       Choices{"step", "episode"}},
+       "BDQN)"},
       {"learning_rate", &Config::learning_rate,
        "eta, step size of the TD update (Eq. 4); the DQNs: Adam's learning rate",
        Range{0, kInf, true, true}},
@@ -53,8 +51,7 @@ std::vector<ConfigKey> make_keys() {
        Range{1, 1 << 20}},
       {"target_sync", &Config::target_sync, "period of the delayed-model (target) copy",
        Range{1, 1 << 30}},
-      {"target_sync_unit", &Config::target_sync_unit, "unit of target_sync",
-       Choices{"steps", "episodes"}},
+      {"target_sync_unit", &Config::target_sync_unit, "unit of target_sync"},
       {"replay_capacity", &Config::replay_capacity, "transitions kept in the replay buffer",
        Range{1, 1 << 28}},
       {"epsilon_start", &Config::epsilon_start, "epsilon-greedy: initial exploration rate",
@@ -88,8 +85,7 @@ std::vector<ConfigKey> make_keys() {
       {"mask_draw", &Config::mask_draw,
        "HDC (Table 1 mask): a bootstrap mask drawn for every stored transition (step) or one per "
        "sub-model at the start of each episode for all its transitions (episode, the unoptimised "
-       "original); alike when mask_prob = 1; the DQNs ignore it",
-       Choices{"step", "episode"}},
+       "original); alike when mask_prob = 1; the DQNs ignore it"},
       {"stacked", &Config::stacked,
        "HDC (Table 1 stacking): true = the k sub-models in one (m*k) x 2D matrix, evaluated and "
        "trained in the same matrix products; false = each sub-model in its own products, one "
@@ -163,6 +159,22 @@ std::vector<T> parse_list(std::string_view key, std::string_view text,
   return values;
 }
 
+template <class Choice>
+std::string choices_text() {
+  std::vector<std::string_view> names;
+  for (const auto& entry : choice_names(Choice{})) names.push_back(entry.name);
+  return fmt::format("{}", fmt::join(names, " | "));
+}
+
+template <class Choice>
+Choice parse_choice(std::string_view key, std::string_view text) {
+  for (const auto& entry : choice_names(Choice{})) {
+    if (entry.name == text) return entry.value;
+  }
+  throw Error(fmt::format("config key '{}' = '{}' is not one of {}", key, text,
+                          choices_text<Choice>()));
+}
+
 std::string toml_type_error(std::string_view key, std::string_view wanted,
                             const toml::source_region& where) {
   return fmt::format("{}:{}: config key '{}' needs {}", where.path ? *where.path : "config",
@@ -193,11 +205,13 @@ void set_from_toml(Config& config, const ConfigKey& key, const toml::node& node)
               throw Error(toml_type_error(key.name, "true or false", where));
             config.*field = *value;
           },
-          [&](std::string Config::*field) {
+          [&]<class Choice>(Choice Config::*field)
+            requires std::is_enum_v<Choice>
+          {
             const auto value = node.value<std::string>();
             if (!node.is_string() || !value)
               throw Error(toml_type_error(key.name, "a string", where));
-            config.*field = *value;
+            config.*field = parse_choice<Choice>(key.name, *value);
           },
           [&](std::vector<double> Config::*field) {
             const auto* array = node.as_array();
@@ -236,7 +250,9 @@ std::string type_name(const ConfigField& field) {
           [](int Config::*) { return std::string("integer"); },
           [](double Config::*) { return std::string("number"); },
           [](bool Config::*) { return std::string("bool"); },
-          [](std::string Config::*) { return std::string("choice"); },
+          []<class Choice>(Choice Config::*)
+            requires std::is_enum_v<Choice>
+          { return std::string("choice"); },
           [](std::vector<double> Config::*) { return std::string("list of numbers"); },
           [](std::vector<int> Config::*) { return std::string("list of integers"); },
       },
@@ -244,14 +260,18 @@ std::string type_name(const ConfigField& field) {
 }
 
 std::string allowed_text(const ConfigKey& key) {
+  std::string choices;
+  std::visit(
+      [&]<class Field>(Field Config::*) {
+        if constexpr (std::is_enum_v<Field>) choices = choices_text<Field>();
+      },
+      key.field);
+  if (!choices.empty()) return choices;
   return std::visit(Overloaded{
                         [](std::monostate) { return std::string(); },
                         [](const Range& range) {
                           return fmt::format("{}{}, {}{}", range.low_open ? '(' : '[', range.low,
                                              range.high, range.high_open ? ')' : ']');
-                        },
-                        [](const std::vector<std::string_view>& choices) {
-                          return fmt::format("{}", fmt::join(choices, " | "));
                         },
                     },
                     key.allowed);
@@ -269,78 +289,15 @@ const std::vector<ConfigKey>& config_keys() {
   return keys;
 }
 
-const std::vector<std::string_view>& hdc_algorithms() {
-  static const std::vector<std::string_view> names{"qhd", "tqhd", "bqhd"};
-  return names;
-}
-
-const std::vector<std::string_view>& dqn_algorithms() {
-  static const std::vector<std::string_view> names{"ddqn", "tdqn", "bdqn"};
-  return names;
-}
-
-const std::vector<std::string_view>& all_algorithms() {
-  static const std::vector<std::string_view> names = [] {
-    std::vector<std::string_view> all = hdc_algorithms();
-    all.insert(all.end(), dqn_algorithms().begin(), dqn_algorithms().end());
-    return all;
-  }();
-  return names;
-}
-
-Config preset_for(std::string_view algorithm) {
-  Config config;
-  if (algorithm == "qhd") {
-    // Spec section 2: one zero-initialised model without prior, acting epsilon-greedy.
-    config.dim = 6000;
-    config.ensemble_size = 1;
-    config.prior_scale = 0.0;
-    config.model_init = "zero";
-    config.epsilon_start = 1.0;
-    config.epsilon_min = 0.05;
-  } else if (algorithm == "tqhd") {
-    config.resample = "step";
-  } else if (algorithm == "bqhd") {
-    config.resample = "episode";
-  } else if (algorithm == "ddqn" || algorithm == "tdqn" || algorithm == "bdqn") {
-    // Spec sections 5 and 8. DQN lr / batch / buffer 1e-3 / 64 / 1e5: proposed (common DQN
-    // practice); the target copy every 100 steps as for the HDC agents; hidden_sizes 128, 256
-    // from the paper. No prior network, so that the paper's BDQN is what runs.
-    config.learning_rate = 1e-3;
-    config.batch_size = 64;
-    config.replay_capacity = 100000;
-    config.target_sync = 100;
-    config.target_sync_unit = "steps";
-    config.prior_scale = 0.0;
-    if (algorithm == "ddqn") {
-      // One network, epsilon 1 -> 0.05 over the first 10 000 steps as for QHD.
-      config.ensemble_size = 1;
-      config.epsilon_start = 1.0;
-      config.epsilon_decay = 10000;
-      config.epsilon_min = 0.05;
-    } else {
-      // k = 10 networks, every transition kept by every network (p = 1), greedy acting: the
-      // paper's BDQN, and TDQN re-drawing its acting network every step.
-      config.ensemble_size = 10;
-      config.mask_prob = 1.0;
-      config.epsilon_start = 0.0;
-      config.epsilon_min = 0.0;
-      config.resample = algorithm == "tdqn" ? "step" : "episode";
-    }
-  } else {
-    throw Error(fmt::format("unknown algorithm '{}' (known: {})", algorithm,
-                            fmt::join(all_algorithms(), ", ")));
-  }
-  return config;
-}
-
 void set_key(Config& config, std::string_view key_name, std::string_view value) {
   const auto& key = find_key(key_name);
   std::visit(Overloaded{
                  [&](int Config::*field) { config.*field = parse_int(key.name, value); },
                  [&](double Config::*field) { config.*field = parse_double(key.name, value); },
                  [&](bool Config::*field) { config.*field = parse_bool(key.name, value); },
-                 [&](std::string Config::*field) { config.*field = std::string(trim(value)); },
+                 [&]<class Choice>(Choice Config::*field)
+                   requires std::is_enum_v<Choice>
+                 { config.*field = parse_choice<Choice>(key.name, trim(value)); },
                  [&](std::vector<double> Config::*field) {
                    config.*field = parse_list(key.name, value, parse_double);
                  },
@@ -394,12 +351,6 @@ void validate(const Config& config) {
         throw Error(
             fmt::format("config key '{}' = {} is outside {}", key.name, value, allowed_text(key)));
       }
-    } else if (const auto* choices = std::get_if<std::vector<std::string_view>>(&key.allowed)) {
-      const auto& value = config.*std::get<std::string Config::*>(key.field);
-      if (std::find(choices->begin(), choices->end(), value) == choices->end()) {
-        throw Error(fmt::format("config key '{}' = '{}' is not one of {}", key.name, value,
-                                allowed_text(key)));
-      }
     }
   }
   for (const double scale : config.obs_scale) {
@@ -420,7 +371,15 @@ void validate(const Config& config) {
 nlohmann::json to_json(const Config& config) {
   nlohmann::json json = nlohmann::json::object();
   for (const auto& key : config_keys()) {
-    std::visit([&](auto field) { json[std::string(key.name)] = config.*field; }, key.field);
+    std::visit(
+        [&]<class Field>(Field Config::*field) {
+          if constexpr (std::is_enum_v<Field>) {
+            json[std::string(key.name)] = std::string(name_of(config.*field));
+          } else {
+            json[std::string(key.name)] = config.*field;
+          }
+        },
+        key.field);
   }
   return json;
 }

@@ -8,7 +8,7 @@ namespace hdrl {
 namespace {
 
 // obs_scale is the phasor encoder's setting: the DQNs see the observations as they are.
-const std::vector<std::string_view> kEncoderAlgorithms{"qhd", "tqhd", "bqhd"};
+constexpr AlgorithmFamily kEncoderAlgorithms = AlgorithmFamily::hdc;
 
 // The encoder's bandwidth: with Theta ~ N(0, 1) two encodings are about exp(-|s - s'|^2 / 2)
 // alike, so each observation is scaled until its typical range spans a few radians of phase.
@@ -23,7 +23,7 @@ const TaskDefault kCartPolePrior{
     "prior_scale=150",
     "prior spread ~2.4 in Q units: BQHD 1999 on CartPole-long over 5 seeds, against 1511 with "
     "63 and 225 with 5 (docs/REPRODUCTION.md, tuning log)",
-    {"tqhd", "bqhd"}};
+    std::vector<std::string_view>{"tqhd", "bqhd"}};
 const TaskDefault kAcrobotScale{
     "obs_scale=1,1,1,1,0.3,0.15",
     "the Python reference's BQHD reached Acrobot-sparse's goal in 83-98% of late episodes with it, "
@@ -42,6 +42,14 @@ const std::map<std::string_view, std::vector<TaskDefault>>& table() {
 
 }  // namespace
 
+bool TaskDefault::applies_to(const Algorithm& algorithm) const {
+  if (const auto* family = std::get_if<AlgorithmFamily>(&algorithms)) {
+    return algorithm.family == *family;
+  }
+  const auto& names = std::get<std::vector<std::string_view>>(algorithms);
+  return std::ranges::find(names, algorithm.name) != names.end();
+}
+
 const std::vector<TaskDefault>& task_defaults(std::string_view env_name) {
   static const std::vector<TaskDefault> none;
   const auto found = table().find(env_name);
@@ -50,12 +58,11 @@ const std::vector<TaskDefault>& task_defaults(std::string_view env_name) {
 
 std::vector<TaskDefault> task_defaults_for(std::string_view env_name,
                                            std::string_view algorithm) {
+  const Algorithm& entry_for = find_algorithm(algorithm);
   std::vector<TaskDefault> applying;
   std::copy_if(task_defaults(env_name).begin(), task_defaults(env_name).end(),
-               std::back_inserter(applying), [algorithm](const TaskDefault& entry) {
-                 return entry.algorithms.empty() ||
-                        std::ranges::find(entry.algorithms, algorithm) != entry.algorithms.end();
-               });
+               std::back_inserter(applying),
+               [&](const TaskDefault& entry) { return entry.applies_to(entry_for); });
   return applying;
 }
 

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "hdrl/algorithms.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/run/task_defaults.hpp"
@@ -22,7 +23,7 @@ TEST(DdqnConfig, PresetFollowsSpecSection8) {
   EXPECT_EQ(ddqn.epsilon_min, 0.05);
   EXPECT_EQ(ddqn.epsilon_decay, 10000);
   EXPECT_EQ(ddqn.target_sync, 100);
-  EXPECT_EQ(ddqn.target_sync_unit, "steps");
+  EXPECT_EQ(ddqn.target_sync_unit, SyncUnit::steps);
   EXPECT_EQ(ddqn.hidden_sizes, (std::vector<int>{128, 256}));
   EXPECT_EQ(ddqn.threads, 1);
   EXPECT_EQ(ddqn.prior_scale, 0.0);
@@ -41,8 +42,8 @@ TEST(BdqnTdqnConfig, PresetsAreTheGreedyUnmaskedEnsembleWithoutPrior) {
     EXPECT_EQ(config.batch_size, 64) << algorithm;
     EXPECT_NO_THROW(validate(config)) << algorithm;
   }
-  EXPECT_EQ(preset_for("bdqn").resample, "episode");
-  EXPECT_EQ(preset_for("tdqn").resample, "step");
+  EXPECT_EQ(preset_for("bdqn").resample, Resample::episode);
+  EXPECT_EQ(preset_for("tdqn").resample, Resample::step);
 }
 
 TEST(DdqnConfig, TaskDefaultsLeaveTheObservationsAsTheyAre) {

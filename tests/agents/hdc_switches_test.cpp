@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hdrl/agents/hdc_agent.hpp"
+#include "hdrl/algorithms.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/run/task_defaults.hpp"
 #include "hdrl/run/train_loop.hpp"
@@ -106,7 +107,7 @@ TEST(HdcAgentSwitches, AllSpeedSwitchesTogetherLearnWhatTheDefaultLearns) {
 
 TEST(HdcAgentSwitches, PerEpisodeMasksTrainOnOtherTransitions) {
   // Not a speed switch: each sub-model keeps other transitions, so it learns something else.
-  const RunResult episode = run([](Config& c) { c.mask_draw = "episode"; });
+  const RunResult episode = run([](Config& c) { c.mask_draw = MaskDraw::per_episode; });
   EXPECT_NE(episode.weights, default_run().weights);
 }
 
@@ -153,7 +154,7 @@ std::vector<std::uint64_t> stored_masks(const HdcAgent& agent) {
 TEST(HdcAgentSwitches, PerEpisodeMasksAreSharedWithinAnEpisodeAndRedrawnBetweenEpisodes) {
   Config config = short_run_config();
   config.ensemble_size = 10;
-  config.mask_draw = "episode";
+  config.mask_draw = MaskDraw::per_episode;
   HdcAgent agent(config, 4, 2, kSeed);
   constexpr int kEpisodes = 12;
   constexpr int kLength = 7;
@@ -184,7 +185,7 @@ TEST(HdcAgentSwitches, PerStepMasksDifferWithinAnEpisode) {
 TEST(HdcAgentSwitches, PerEpisodeMasksAreAllOnesWhenMaskProbIsOne) {
   Config config = short_run_config();
   config.mask_prob = 1.0;
-  config.mask_draw = "episode";
+  config.mask_draw = MaskDraw::per_episode;
   HdcAgent agent(config, 4, 2, kSeed);
   feed_episodes(agent, 3, 5);
   for (const auto bits : stored_masks(agent)) EXPECT_EQ(bits, (1U << 4U) - 1U);

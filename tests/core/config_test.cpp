@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "hdrl/algorithms.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
@@ -28,7 +29,7 @@ TEST(Config, QhdPresetIsOneZeroModelWithoutPriorActingEpsilonGreedy) {
   EXPECT_EQ(qhd.dim, 6000);
   EXPECT_EQ(qhd.ensemble_size, 1);
   EXPECT_EQ(qhd.prior_scale, 0.0);
-  EXPECT_EQ(qhd.model_init, "zero");
+  EXPECT_EQ(qhd.model_init, ModelInit::zero);
   EXPECT_EQ(qhd.epsilon_start, 1.0);
   EXPECT_EQ(qhd.epsilon_min, 0.05);
   EXPECT_EQ(qhd.epsilon_decay, 10000);
@@ -37,14 +38,14 @@ TEST(Config, QhdPresetIsOneZeroModelWithoutPriorActingEpsilonGreedy) {
 TEST(Config, EnsemblePresetsDifferOnlyInWhenTheyResample) {
   Config tqhd = preset_for("tqhd");
   const Config bqhd = preset_for("bqhd");
-  EXPECT_EQ(tqhd.resample, "step");
-  EXPECT_EQ(bqhd.resample, "episode");
+  EXPECT_EQ(tqhd.resample, Resample::step);
+  EXPECT_EQ(bqhd.resample, Resample::episode);
   EXPECT_EQ(bqhd.dim, 2000);
   EXPECT_EQ(bqhd.ensemble_size, 10);
   EXPECT_EQ(bqhd.prior_scale, 5.0);
   EXPECT_EQ(bqhd.mask_prob, 1.0);
   EXPECT_EQ(bqhd.epsilon_start, 0.0);
-  tqhd.resample = "episode";
+  tqhd.resample = Resample::episode;
   EXPECT_EQ(tqhd, bqhd);
 }
 
@@ -62,7 +63,7 @@ TEST(Config, SetsEveryKindOfKeyFromItsTextForm) {
   EXPECT_EQ(config.dim, 1234);
   EXPECT_EQ(config.gamma, 0.5);
   EXPECT_FALSE(config.bias_phase);
-  EXPECT_EQ(config.model_init, "zero");
+  EXPECT_EQ(config.model_init, ModelInit::zero);
   EXPECT_EQ(config.obs_scale, (std::vector<double>{2, 2, 20, 3}));
   apply_assignment(config, "obs_scale=[1.5, 3]");
   EXPECT_EQ(config.obs_scale, (std::vector<double>{1.5, 3}));
@@ -73,7 +74,7 @@ TEST(Config, TableOneSwitchesDefaultToTheOptimisedAgent) {
     const Config config = preset_for(algorithm);
     EXPECT_FALSE(config.pre_encode) << algorithm;
     EXPECT_TRUE(config.batch_encode) << algorithm;
-    EXPECT_EQ(config.mask_draw, "step") << algorithm;
+    EXPECT_EQ(config.mask_draw, MaskDraw::per_transition) << algorithm;
     EXPECT_TRUE(config.stacked) << algorithm;
   }
 }
@@ -93,14 +94,13 @@ TEST(Config, SetsTheTableOneSwitchesFromSetAndToml) {
   EXPECT_EQ(from_toml, from_set);
   EXPECT_TRUE(from_set.pre_encode);
   EXPECT_FALSE(from_set.batch_encode);
-  EXPECT_EQ(from_set.mask_draw, "episode");
+  EXPECT_EQ(from_set.mask_draw, MaskDraw::per_episode);
   EXPECT_FALSE(from_set.stacked);
 }
 
 TEST(Config, RejectsABadTableOneSwitchNamingTheKey) {
   Config config;
-  apply_assignment(config, "mask_draw=sometimes");
-  EXPECT_THAT(error_of([&] { validate(config); }),
+  EXPECT_THAT(error_of([&] { apply_assignment(config, "mask_draw=sometimes"); }),
               HasSubstr("'mask_draw' = 'sometimes' is not one of step | episode"));
   EXPECT_THAT(error_of([&] { apply_assignment(config, "stacked=maybe"); }),
               HasSubstr("'stacked': 'maybe' is not true or false"));
@@ -136,8 +136,11 @@ class ConfigRange : public ::testing::TestWithParam<OutOfRange> {};
 
 TEST_P(ConfigRange, RejectsAValueOutsideTheKeysRange) {
   Config config;
-  apply_assignment(config, GetParam().assignment);
-  EXPECT_THAT(error_of([&] { validate(config); }), HasSubstr(GetParam().message));
+  EXPECT_THAT(error_of([&] {
+                apply_assignment(config, GetParam().assignment);
+                validate(config);
+              }),
+              HasSubstr(GetParam().message));
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -169,7 +172,7 @@ TEST(Config, ReadsKeysFromToml) {
   EXPECT_EQ(config.dim, 3000);
   EXPECT_EQ(config.prior_scale, 63.0);
   EXPECT_EQ(config.obs_scale, (std::vector<double>{2, 2, 20, 3}));
-  EXPECT_EQ(config.resample, "step");
+  EXPECT_EQ(config.resample, Resample::step);
 }
 
 TEST(Config, RejectsMalformedTomlWithItsPosition) {

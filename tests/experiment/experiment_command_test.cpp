@@ -14,6 +14,7 @@
 #include "../support/command.hpp"
 #include "../support/lines.hpp"
 #include "../support/scratch_directory.hpp"
+#include "hdrl/algorithms.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/experiment/experiment_spec.hpp"
 

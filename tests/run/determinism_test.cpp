@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hdrl/agents/make_agent.hpp"
+#include "hdrl/algorithms.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/run/task_defaults.hpp"
 #include "hdrl/run/train_loop.hpp"

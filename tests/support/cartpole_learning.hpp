@@ -9,6 +9,7 @@
 #include <string>
 
 #include "hdrl/agents/make_agent.hpp"
+#include "hdrl/algorithms.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/run/moving_average.hpp"
 #include "hdrl/run/task_defaults.hpp"

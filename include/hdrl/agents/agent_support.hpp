@@ -1,7 +1,7 @@
 #pragma once
 
-// What every learning agent does the same way, whatever its Q-function: its generator streams,
-// the checks on what it is given, and the linear epsilon schedule.
+// What every learning agent does the same way, whatever its Q-function: its generator streams
+// and the checks on what it is given.
 
 #include <fmt/format.h>
 
@@ -40,13 +40,6 @@ inline void require_observation(std::span<const float> observation, int expected
                             observation.size()));
   }
   require_finite(observation, "observation");
-}
-
-// epsilon_start to epsilon_min, linearly over the first epsilon_decay steps.
-inline double linear_epsilon(const Config& config, long long steps) {
-  if (steps >= config.epsilon_decay) return config.epsilon_min;
-  const double progress = static_cast<double>(steps) / static_cast<double>(config.epsilon_decay);
-  return config.epsilon_start + progress * (config.epsilon_min - config.epsilon_start);
 }
 
 }  // namespace hdrl

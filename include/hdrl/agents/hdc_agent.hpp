@@ -20,57 +20,39 @@
 #include <span>
 #include <vector>
 
-#include "hdrl/agent.hpp"
+#include "hdrl/agents/off_policy_agent.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/hdc/phasor_encoder.hpp"
 #include "hdrl/hdc/stacked_ensemble.hpp"
 #include "hdrl/replay/feature_store.hpp"
-#include "hdrl/replay/replay_buffer.hpp"
 #include "hdrl/rng.hpp"
 
 namespace hdrl {
 
-class HdcAgent final : public Agent {
+class HdcAgent final : public OffPolicyAgent {
  public:
   // Throws hdrl::Error for an invalid config or an obs_scale of the wrong length.
   HdcAgent(const Config& config, int observation_size, int action_count, std::uint64_t seed);
 
-  void on_episode_start() override;
-  int act(std::span<const float> observation) override;
-  void observe(const Transition& transition) override;
-  void on_episode_end() override;
-
-  double epsilon() const;
-  int acting_member() const { return acting_member_; }
-  long long steps() const { return steps_; }
-  long long updates() const { return updates_; }
   const StackedEnsemble& ensemble() const { return ensemble_; }
   const PhasorEncoder& encoder() const { return encoder_; }
-  const ReplayBuffer& replay() const { return replay_; }
 
  private:
-  void train_once();
-  void draw_acting_member();
+  int greedy_action(int member, std::span<const float> observation) override;
+  void on_stored(int slot, const Transition& transition) override;
+  void learn() override;
+  void sync_target() override { ensemble_.sync_target(); }
   // The latest single-state encoding, cached_features_, becomes that of `observation`; with
   // pre_encode it is reused when it already is.
   void encode_latest(std::span<const float> observation);
-  void store_encodings(int slot, const Transition& transition);
   void encode_minibatch();
   void update_ensemble(const EncodedBatch& batch);
 
-  Config config_;
-  int action_count_;
-  Pcg64 init_rng_;    // encoder and model initialisation
-  Pcg64 acting_rng_;  // sub-model choice, epsilon, ties
-  Pcg64 replay_rng_;  // masks and minibatch sampling
+  HdcConfig config_;
+  Pcg64 init_rng_;  // encoder and model initialisation
   PhasorEncoder encoder_;
   StackedEnsemble ensemble_;
-  ReplayBuffer replay_;
   FeatureStore features_;  // pre_encode only; grows as the buffer fills
-  int acting_member_ = 0;
-  long long steps_ = 0;
-  long long episodes_ = 0;
-  long long updates_ = 0;
   // Scratch, kept across steps so that the hot path allocates nothing.
   std::vector<float> cached_observation_;  // pre_encode: what cached_features_ encodes
   RowMatrix cached_features_;              // 1 x 2D

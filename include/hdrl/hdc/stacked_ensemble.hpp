@@ -8,12 +8,11 @@
 #include <cstdint>
 #include <span>
 
+#include "hdrl/choices.hpp"
 #include "hdrl/hdc/types.hpp"
 #include "hdrl/rng.hpp"
 
 namespace hdrl {
-
-enum class ModelInit { normal, zero };
 
 // A minibatch whose states are already encoded (B rows of [cos | sin] features). Samples that
 // took the same action should be adjacent (ReplayBuffer::sample groups them): the update then

@@ -9,15 +9,11 @@
 #include <span>
 #include <vector>
 
+#include "hdrl/choices.hpp"
 #include "hdrl/hdc/types.hpp"
 #include "hdrl/rng.hpp"
 
 namespace hdrl {
-
-// When a bootstrap mask is drawn: for every stored transition (the paper's optimisation, the
-// default) or once per episode, shared by all of its transitions (the unoptimised original,
-// spec section 4).
-enum class MaskDraw { per_transition, per_episode };
 
 struct Minibatch {
   RowMatrix states;       // B x n

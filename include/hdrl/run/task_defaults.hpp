@@ -5,8 +5,10 @@
 
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
+#include "hdrl/algorithms.hpp"
 #include "hdrl/config.hpp"
 
 namespace hdrl {
@@ -14,12 +16,16 @@ namespace hdrl {
 struct TaskDefault {
   std::string_view assignment;  // "key=value"
   std::string_view why;
-  std::vector<std::string_view> algorithms{};  // the algorithms it is for; empty = all
+  // The algorithms it is for: a whole family's, or those named.
+  std::variant<AlgorithmFamily, std::vector<std::string_view>> algorithms;
+
+  bool applies_to(const Algorithm& algorithm) const;
 };
 
 // The defaults of the task registered as env_name (exact name, or "Chain-N" for every chain).
 const std::vector<TaskDefault>& task_defaults(std::string_view env_name);
-// Those of them that are for `algorithm`, in the order they are applied.
+// Those of them that are for `algorithm`, in the order they are applied; throws hdrl::Error for
+// an unknown algorithm.
 std::vector<TaskDefault> task_defaults_for(std::string_view env_name, std::string_view algorithm);
 void apply_task_defaults(Config& config, std::string_view env_name, std::string_view algorithm);
 

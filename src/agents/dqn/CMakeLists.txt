@@ -7,7 +7,7 @@ if(HDRL_WITH_TORCH)
   # hdrl_dqn: the agent itself, for the plugin and for the tests and benchmarks that use
   # DqnAgent directly. Position-independent, with the libraries it needs, to go into the module.
   add_library(hdrl_dqn STATIC dqn_agent.cpp)
-  target_link_libraries(hdrl_dqn PUBLIC hdrl_replay PRIVATE torch fmt::fmt hdrl_warnings hdrl_arch)
+  target_link_libraries(hdrl_dqn PUBLIC hdrl_off_policy PRIVATE torch fmt::fmt hdrl_warnings hdrl_arch)
   set_target_properties(hdrl_dqn hdrl_replay hdrl_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
   add_library(hdrl_dqn_plugin MODULE dqn_plugin.cpp)

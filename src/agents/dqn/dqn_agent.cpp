@@ -128,7 +128,7 @@ class StackedMlp {
   std::vector<torch::Tensor> activations_;  // layer l: [1, out_l], forward_member's scratch
 };
 
-std::vector<std::int64_t> layer_sizes(const Config& config, int observation_size,
+std::vector<std::int64_t> layer_sizes(const DqnConfig& config, int observation_size,
                                       int action_count) {
   std::vector<std::int64_t> sizes{observation_size};
   sizes.insert(sizes.end(), config.hidden_sizes.begin(), config.hidden_sizes.end());
@@ -152,7 +152,8 @@ at::Tensor double_dqn_targets(const at::Tensor& next_online_q, const at::Tensor&
 }
 
 struct DqnAgent::Networks {
-  Networks(const Config& config, const std::vector<std::int64_t>& sizes, at::Generator generator)
+  Networks(const CommonConfig& config, const std::vector<std::int64_t>& sizes,
+           at::Generator generator)
       : online(config.ensemble_size, sizes, generator, true),
         target(online.frozen_copy()),
         optimizer(online.parameters(), torch::optim::AdamOptions(config.learning_rate)),
@@ -169,80 +170,40 @@ struct DqnAgent::Networks {
 };
 
 DqnAgent::DqnAgent(const Config& config, int observation_size, int action_count, std::uint64_t seed)
-    : config_(validated(config)),
-      observation_size_(observation_size),
-      action_count_(action_count),
-      acting_rng_(Pcg64::for_stream(seed, kActingStream)),
-      replay_rng_(Pcg64::for_stream(seed, kReplayStream)),
-      replay_(config.replay_capacity, observation_size, config.ensemble_size, config.mask_prob) {
-  if (action_count <= 0) throw Error(fmt::format("agent needs actions, got {}", action_count));
+    : OffPolicyAgent(config, observation_size, action_count, seed, MaskDraw::per_transition) {
   // Process-wide: every algorithm is measured on config.threads cores (1 by default).
-  torch::set_num_threads(config_.threads);
+  torch::set_num_threads(config.threads);
   keep_freed_memory_in_process();
   // Weight initialisation draws from a LibTorch generator of its own, seeded from the run's seed,
   // so that two agents in one process do not share (or disturb) torch's global generator.
   at::Generator generator =
       at::detail::createCPUGenerator(Pcg64::for_stream(seed, kInitStream).next_u64());
   networks_ = std::make_unique<Networks>(
-      config_, layer_sizes(config_, observation_size, action_count), generator);
+      common(), layer_sizes(config, observation_size, action_count), generator);
 }
 
 DqnAgent::~DqnAgent() = default;
 
-double DqnAgent::epsilon() const { return linear_epsilon(config_, steps_); }
-
-void DqnAgent::draw_acting_member() {
-  acting_member_ = static_cast<int>(acting_rng_.integers(0, config_.ensemble_size));
-}
-
-void DqnAgent::on_episode_start() {
-  if (config_.resample == "episode") draw_acting_member();
-}
-
-int DqnAgent::act(std::span<const float> observation) {
-  require_observation(observation, observation_size_);
-  if (config_.resample == "step") draw_acting_member();
-  if (acting_rng_.uniform() < epsilon()) {
-    return static_cast<int>(acting_rng_.integers(0, action_count_));
-  }
+int DqnAgent::greedy_action(int member, std::span<const float> observation) {
   torch::NoGradGuard no_grad;
-  const torch::Tensor x = view_of(observation.data(), {1, observation_size_});
-  const torch::Tensor& q = networks_->online.forward_member(acting_member_, x);
-  if (networks_->prior)
-    q.add_(networks_->prior->forward_member(acting_member_, x), config_.prior_scale);
+  const torch::Tensor x = view_of(observation.data(), {1, observation_size()});
+  const torch::Tensor& q = networks_->online.forward_member(member, x);
+  if (networks_->prior) q.add_(networks_->prior->forward_member(member, x), common().prior_scale);
   const float* values = q.data_ptr<float>();
-  return static_cast<int>(std::max_element(values, values + action_count_) - values);
+  return static_cast<int>(std::max_element(values, values + action_count()) - values);
 }
 
-void DqnAgent::observe(const Transition& transition) {
-  require_finite(transition.next_observation, "next observation");
-  if (!std::isfinite(transition.reward)) {
-    throw Error(fmt::format("reward is {} (rewards must be finite)", transition.reward));
-  }
-  replay_.add(transition.observation, transition.action, transition.reward,
-              transition.next_observation, transition.terminated, replay_rng_);
-  ++steps_;
-  if (replay_.size() >= config_.batch_size && steps_ % config_.train_every == 0) train_once();
-  if (config_.target_sync_unit == "steps" && steps_ % config_.target_sync == 0) {
-    networks_->target.copy_from(networks_->online);
-  }
-}
+void DqnAgent::sync_target() { networks_->target.copy_from(networks_->online); }
 
-void DqnAgent::on_episode_end() {
-  ++episodes_;
-  if (config_.target_sync_unit == "episodes" && episodes_ % config_.target_sync == 0) {
-    networks_->target.copy_from(networks_->online);
-  }
-}
-
-void DqnAgent::train_once() {
-  const std::int64_t batch = config_.batch_size;
-  const std::int64_t members = config_.ensemble_size;
+void DqnAgent::learn() {
+  const CommonConfig& config = common();
+  const std::int64_t batch = config.batch_size;
+  const std::int64_t members = config.ensemble_size;
   Networks& nets = *networks_;
-  replay_.sample(config_.batch_size, replay_rng_, minibatch_);
-  const torch::Tensor states = view_of(minibatch_.states.data(), {batch, observation_size_});
+  sample_minibatch(minibatch_);
+  const torch::Tensor states = view_of(minibatch_.states.data(), {batch, observation_size()});
   const torch::Tensor next_states =
-      view_of(minibatch_.next_states.data(), {batch, observation_size_});
+      view_of(minibatch_.next_states.data(), {batch, observation_size()});
   const torch::Tensor rewards = view_of(minibatch_.rewards.data(), {batch});
   const torch::Tensor not_terminated =
       1.0F -
@@ -258,16 +219,16 @@ void DqnAgent::train_once() {
     torch::Tensor next_online = nets.online.forward(next_states);
     torch::Tensor next_target = nets.target.forward(next_states);
     if (nets.prior) {
-      const torch::Tensor next_prior = nets.prior->forward(next_states).mul_(config_.prior_scale);
+      const torch::Tensor next_prior = nets.prior->forward(next_states).mul_(config.prior_scale);
       next_online.add_(next_prior);
       next_target.add_(next_prior);
     }
-    targets = double_dqn_targets(next_online, next_target, rewards, not_terminated, config_.gamma);
+    targets = double_dqn_targets(next_online, next_target, rewards, not_terminated, config.gamma);
     // Q = f + beta * p with p fixed: the loss on f(s, a) + beta * p(s, a) - y is the loss on
     // f(s, a) - (y - beta * p(s, a)), so the prior moves to the target side, off the graph.
     if (nets.prior) {
       targets.sub_(nets.prior->forward(states).gather(2, taken_action).squeeze(2),
-                   config_.prior_scale);
+                   config.prior_scale);
     }
   }
 
@@ -276,14 +237,13 @@ void DqnAgent::train_once() {
   // Each network learns from its own share of the minibatch: a masked-out transition adds nothing
   // to that network's gradient. No parameter is shared, so the sum over networks keeps their
   // gradients apart; dividing by B makes each network's loss its batch mean.
-  if (!replay_.masks_all_ones()) {
+  if (!replay().masks_all_ones()) {
     losses.mul_(view_of(minibatch_.masks.data(), {batch, members}).t());
   }
   const torch::Tensor loss = losses.sum().div_(static_cast<double>(batch));
   nets.optimizer.zero_grad();
   loss.backward();
   nets.optimizer.step();
-  ++updates_;
 }
 
 std::vector<float> DqnAgent::member_parameters(int member) const {

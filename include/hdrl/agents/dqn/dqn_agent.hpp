@@ -20,14 +20,12 @@
 #include <memory>
 #include <vector>
 
-#include "hdrl/agent.hpp"
+#include "hdrl/agents/off_policy_agent.hpp"
 #include "hdrl/config.hpp"
-#include "hdrl/replay/replay_buffer.hpp"
-#include "hdrl/rng.hpp"
 
 namespace hdrl {
 
-class DqnAgent final : public Agent {
+class DqnAgent final : public OffPolicyAgent {
  public:
   // Throws hdrl::Error for an invalid config. Sets LibTorch's thread count to config.threads for
   // the whole process.
@@ -36,37 +34,18 @@ class DqnAgent final : public Agent {
   DqnAgent(const DqnAgent&) = delete;
   DqnAgent& operator=(const DqnAgent&) = delete;
 
-  void on_episode_start() override;
-  int act(std::span<const float> observation) override;
-  void observe(const Transition& transition) override;
-  void on_episode_end() override;
-
-  double epsilon() const;
-  int acting_member() const { return acting_member_; }
-  long long steps() const { return steps_; }
-  long long updates() const { return updates_; }
-  const ReplayBuffer& replay() const { return replay_; }
   // The trainable parameters of network `member` (weights, then bias, layer by layer).
   std::vector<float> member_parameters(int member) const;
 
  private:
   struct Networks;
 
-  void train_once();
-  void draw_acting_member();
+  int greedy_action(int member, std::span<const float> observation) override;
+  void learn() override;
+  void sync_target() override;
 
-  Config config_;
-  int observation_size_;
-  int action_count_;
-  Pcg64 acting_rng_;  // network choice, epsilon
-  Pcg64 replay_rng_;  // masks and minibatch sampling
-  ReplayBuffer replay_;
   std::unique_ptr<Networks> networks_;  // weight initialisation has a stream of its own
-  int acting_member_ = 0;
-  long long steps_ = 0;
-  long long episodes_ = 0;
-  long long updates_ = 0;
-  Minibatch minibatch_;  // scratch of train_once
+  Minibatch minibatch_;                 // scratch of learn
 };
 
 }  // namespace hdrl

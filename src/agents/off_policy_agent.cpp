@@ -1,0 +1,59 @@
+#include "hdrl/agents/off_policy_agent.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "hdrl/agents/agent_support.hpp"
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+
+OffPolicyAgent::OffPolicyAgent(const Config& config, int observation_size, int action_count,
+                               std::uint64_t seed, MaskDraw mask_draw)
+    : common_(validated(config)),
+      observation_size_(observation_size),
+      action_count_(action_count),
+      acting_rng_(Pcg64::for_stream(seed, kActingStream)),
+      replay_rng_(Pcg64::for_stream(seed, kReplayStream)),
+      replay_(config.replay_capacity, observation_size, config.ensemble_size, config.mask_prob,
+              mask_draw),
+      schedule_(common_) {
+  if (action_count <= 0) throw Error(fmt::format("agent needs actions, got {}", action_count));
+}
+
+void OffPolicyAgent::on_episode_start() {
+  schedule_.start_episode(acting_rng_);
+  replay_.start_episode();
+}
+
+int OffPolicyAgent::act(std::span<const float> observation) {
+  require_observation(observation, observation_size_);
+  schedule_.start_step(acting_rng_);
+  if (acting_rng_.uniform() < schedule_.epsilon()) {
+    return static_cast<int>(acting_rng_.integers(0, action_count_));
+  }
+  return greedy_action(schedule_.state().acting_member, observation);
+}
+
+void OffPolicyAgent::observe(const Transition& transition) {
+  require_finite(transition.next_observation, "next observation");
+  if (!std::isfinite(transition.reward)) {
+    throw Error(fmt::format("reward is {} (rewards must be finite)", transition.reward));
+  }
+  const int slot = replay_.add(transition.observation, transition.action, transition.reward,
+                               transition.next_observation, transition.terminated, replay_rng_);
+  on_stored(slot, transition);
+  const StepDue due = schedule_.count_step(replay_.size());
+  if (due.train) {
+    learn();
+    schedule_.count_update();
+  }
+  if (due.sync_target) sync_target();
+}
+
+void OffPolicyAgent::on_episode_end() {
+  if (schedule_.count_episode()) sync_target();
+}
+
+}  // namespace hdrl

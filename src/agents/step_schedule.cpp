@@ -1,0 +1,39 @@
+#include "hdrl/agents/step_schedule.hpp"
+
+namespace hdrl {
+
+void StepSchedule::draw_acting_member(Pcg64& acting_rng) {
+  state_.acting_member = static_cast<int>(acting_rng.integers(0, config_.ensemble_size));
+}
+
+void StepSchedule::start_episode(Pcg64& acting_rng) {
+  if (config_.resample == Resample::episode) draw_acting_member(acting_rng);
+}
+
+void StepSchedule::start_step(Pcg64& acting_rng) {
+  if (config_.resample == Resample::step) draw_acting_member(acting_rng);
+}
+
+double StepSchedule::epsilon() const {
+  if (state_.steps >= config_.epsilon_decay) return config_.epsilon_min;
+  const double progress =
+      static_cast<double>(state_.steps) / static_cast<double>(config_.epsilon_decay);
+  return config_.epsilon_start + progress * (config_.epsilon_min - config_.epsilon_start);
+}
+
+StepDue StepSchedule::count_step(int replay_size) {
+  ++state_.steps;
+  return {
+      .train = replay_size >= config_.batch_size && state_.steps % config_.train_every == 0,
+      .sync_target =
+          config_.target_sync_unit == SyncUnit::steps && state_.steps % config_.target_sync == 0,
+  };
+}
+
+bool StepSchedule::count_episode() {
+  ++state_.episodes;
+  return config_.target_sync_unit == SyncUnit::episodes &&
+         state_.episodes % config_.target_sync == 0;
+}
+
+}  // namespace hdrl

@@ -1,0 +1,99 @@
+#include "hdrl/agents/step_schedule.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace hdrl {
+namespace {
+
+CommonConfig schedule_config() {
+  CommonConfig config;
+  config.ensemble_size = 10;
+  config.batch_size = 4;
+  config.train_every = 3;
+  config.target_sync = 5;
+  return config;
+}
+
+// The steps (1-based) at which count_step said `what` was due over `steps` steps, the buffer
+// holding one transition more at each.
+template <class Due>
+std::vector<long long> due_steps(StepSchedule& schedule, int steps, Due what) {
+  std::vector<long long> due;
+  for (int replay_size = 1; replay_size <= steps; ++replay_size) {
+    if (what(schedule.count_step(replay_size))) due.push_back(schedule.state().steps);
+  }
+  return due;
+}
+
+TEST(StepSchedule, TrainsEveryTrainEveryStepsOnceTheBufferHoldsAMinibatch) {
+  StepSchedule schedule(schedule_config());
+  EXPECT_EQ(due_steps(schedule, 12, [](StepDue due) { return due.train; }),
+            (std::vector<long long>{6, 9, 12}));
+}
+
+TEST(StepSchedule, CopiesTheTargetEveryTargetSyncSteps) {
+  StepSchedule schedule(schedule_config());
+  EXPECT_EQ(due_steps(schedule, 12, [](StepDue due) { return due.sync_target; }),
+            (std::vector<long long>{5, 10}));
+  for (int episode = 0; episode < 10; ++episode) EXPECT_FALSE(schedule.count_episode());
+}
+
+TEST(StepSchedule, CopiesTheTargetEveryTargetSyncEpisodesWhenCountingEpisodes) {
+  CommonConfig config = schedule_config();
+  config.target_sync_unit = SyncUnit::episodes;
+  StepSchedule schedule(config);
+  EXPECT_TRUE(due_steps(schedule, 12, [](StepDue due) { return due.sync_target; }).empty());
+  std::vector<long long> due;
+  for (int episode = 0; episode < 10; ++episode) {
+    if (schedule.count_episode()) due.push_back(schedule.state().episodes);
+  }
+  EXPECT_EQ(due, (std::vector<long long>{5, 10}));
+}
+
+TEST(StepSchedule, CountsUpdatesOnlyWhenTold) {
+  StepSchedule schedule(schedule_config());
+  due_steps(schedule, 12, [](StepDue due) { return due.train; });
+  EXPECT_EQ(schedule.state().updates, 0);
+  schedule.count_update();
+  EXPECT_EQ(schedule.state(), (ScheduleState{.steps = 12, .episodes = 0, .updates = 1}));
+}
+
+// Whether start_episode (or start_step) drew from the generator: the next draw then differs.
+bool draws_at(Resample resample, bool at_episode_start) {
+  CommonConfig config = schedule_config();
+  config.resample = resample;
+  StepSchedule schedule(config);
+  Pcg64 used(7);
+  Pcg64 untouched(7);
+  if (at_episode_start) {
+    schedule.start_episode(used);
+  } else {
+    schedule.start_step(used);
+  }
+  return used.next_u64() != untouched.next_u64();
+}
+
+TEST(StepSchedule, RedrawsTheActingMemberOnlyAtItsResampleUnit) {
+  EXPECT_TRUE(draws_at(Resample::episode, /*at_episode_start=*/true));
+  EXPECT_FALSE(draws_at(Resample::episode, /*at_episode_start=*/false));
+  EXPECT_TRUE(draws_at(Resample::step, /*at_episode_start=*/false));
+  EXPECT_FALSE(draws_at(Resample::step, /*at_episode_start=*/true));
+}
+
+TEST(StepSchedule, DrawsTheActingMemberFromTheWholeEnsemble) {
+  CommonConfig config = schedule_config();
+  config.resample = Resample::step;
+  StepSchedule schedule(config);
+  Pcg64 rng(3);
+  std::vector<int> seen(config.ensemble_size, 0);
+  for (int step = 0; step < 500; ++step) {
+    schedule.start_step(rng);
+    ++seen.at(schedule.state().acting_member);
+  }
+  for (const int count : seen) EXPECT_GT(count, 0);
+}
+
+}  // namespace
+}  // namespace hdrl
