@@ -12,7 +12,7 @@ target_link_libraries(env_bench PRIVATE hdrl::hdrl benchmark::benchmark_main hdr
 # dqn_bench: one DDQN and one BDQN (k = 10) training update on LibTorch, and one greedy action.
 if(HDRL_WITH_TORCH)
   add_executable(dqn_bench dqn_bench.cpp)
-  target_link_libraries(dqn_bench PRIVATE hdrl_dqn benchmark::benchmark_main hdrl_warnings hdrl_arch)
+  target_link_libraries(dqn_bench PRIVATE hdrl_dqn hdrl_agents benchmark::benchmark_main hdrl_warnings hdrl_arch)
 endif()
 
 # training_step_bench: one training step of every algorithm on CartPole-long, HDC and DQN side

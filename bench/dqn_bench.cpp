@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "hdrl/agents/dqn/dqn_agent.hpp"
-#include "hdrl/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
 
 namespace hdrl {
 namespace {

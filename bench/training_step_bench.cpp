@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
-#include "hdrl/agents/make_agent.hpp"
-#include "hdrl/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/run/task_defaults.hpp"
 

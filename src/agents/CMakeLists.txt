@@ -6,6 +6,6 @@ set_target_properties(hdrl_off_policy PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(dqn)
 
-add_library(hdrl_agents STATIC hdc_agent.cpp make_agent.cpp
+add_library(hdrl_agents STATIC hdc_agent.cpp algorithms.cpp
   lunar_lander_heuristic.cpp random_policy.cpp)
 target_link_libraries(hdrl_agents PUBLIC hdrl_hdc hdrl_off_policy PRIVATE hdrl_dqn_factory fmt::fmt hdrl_warnings hdrl_arch)

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/agents/dqn/make_dqn_agent.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/error.hpp"

@@ -12,8 +12,8 @@
 
 #include "commands.hpp"
 #include "env_options.hpp"
-#include "hdrl/agents/make_agent.hpp"
-#include "hdrl/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"

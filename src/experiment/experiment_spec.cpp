@@ -7,7 +7,7 @@
 #include <iterator>
 #include <set>
 
-#include "hdrl/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"

@@ -3,6 +3,7 @@ hdrl_test(lunar_lander_heuristic_test lunar_lander_heuristic_test.cpp)
 hdrl_test(random_policy_test random_policy_test.cpp)
 hdrl_test(agent_layering_test layering_test.cpp)
 hdrl_test(step_schedule_test step_schedule_test.cpp)
+hdrl_test(algorithms_test algorithms_test.cpp)
 
 # The DQN baselines. Only dqn_agent_test compiles against LibTorch (the Double-DQN target on
 # tensors of its own) and links the agent itself; dqn_run_test goes through make_agent and the

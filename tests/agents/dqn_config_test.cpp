@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "hdrl/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/run/task_defaults.hpp"

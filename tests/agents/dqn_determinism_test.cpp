@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "../support/test_names.hpp"
-#include "hdrl/agents/make_agent.hpp"
-#include "hdrl/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/run/task_defaults.hpp"
 #include "hdrl/run/train_loop.hpp"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "../support/acting_members.hpp"
-#include "hdrl/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {

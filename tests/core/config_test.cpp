@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/test_names.hpp"
-#include "hdrl/algorithms.hpp"
+#include "../support/error_of.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
@@ -16,43 +16,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
-TEST(Config, QhdPresetIsOneZeroModelWithoutPriorActingEpsilonGreedy) {
-  const Config qhd = preset_for("qhd");
-  EXPECT_EQ(qhd.dim, 6000);
-  EXPECT_EQ(qhd.ensemble_size, 1);
-  EXPECT_EQ(qhd.prior_scale, 0.0);
-  EXPECT_EQ(qhd.model_init, ModelInit::zero);
-  EXPECT_EQ(qhd.epsilon_start, 1.0);
-  EXPECT_EQ(qhd.epsilon_min, 0.05);
-  EXPECT_EQ(qhd.epsilon_decay, 10000);
-}
-
-TEST(Config, EnsemblePresetsDifferOnlyInWhenTheyResample) {
-  Config tqhd = preset_for("tqhd");
-  const Config bqhd = preset_for("bqhd");
-  EXPECT_EQ(tqhd.resample, Resample::step);
-  EXPECT_EQ(bqhd.resample, Resample::episode);
-  EXPECT_EQ(bqhd.dim, 2000);
-  EXPECT_EQ(bqhd.ensemble_size, 10);
-  EXPECT_EQ(bqhd.prior_scale, 5.0);
-  EXPECT_EQ(bqhd.mask_prob, 1.0);
-  EXPECT_EQ(bqhd.epsilon_start, 0.0);
-  tqhd.resample = Resample::episode;
-  EXPECT_EQ(tqhd, bqhd);
-}
-
-TEST(Config, RejectsAnUnknownAlgorithmNamingTheKnownOnes) {
-  EXPECT_THAT(error_of([] { preset_for("dqn9"); }), HasSubstr("unknown algorithm 'dqn9'"));
-}
+using testing::error_of;
 
 TEST(Config, SetsEveryKindOfKeyFromItsTextForm) {
   Config config;
@@ -68,16 +32,6 @@ TEST(Config, SetsEveryKindOfKeyFromItsTextForm) {
   EXPECT_EQ(config.obs_scale, (std::vector<double>{2, 2, 20, 3}));
   apply_assignment(config, "obs_scale=[1.5, 3]");
   EXPECT_EQ(config.obs_scale, (std::vector<double>{1.5, 3}));
-}
-
-TEST(Config, TableOneSwitchesDefaultToTheOptimisedAgent) {
-  for (const auto algorithm : hdc_algorithms()) {
-    const Config config = preset_for(algorithm);
-    EXPECT_FALSE(config.pre_encode) << algorithm;
-    EXPECT_TRUE(config.batch_encode) << algorithm;
-    EXPECT_EQ(config.mask_draw, MaskDraw::per_transition) << algorithm;
-    EXPECT_TRUE(config.stacked) << algorithm;
-  }
 }
 
 TEST(Config, SetsTheTableOneSwitchesFromSetAndToml) {
@@ -168,10 +122,6 @@ INSTANTIATE_TEST_SUITE_P(
       return testing::camel_case(range.param.assignment);
     });
 
-TEST(Config, AcceptsEveryPreset) {
-  for (const auto algorithm : hdc_algorithms()) EXPECT_NO_THROW(validate(preset_for(algorithm)));
-}
-
 TEST(Config, ReadsKeysFromToml) {
   Config config;
   apply_toml_text(config,
@@ -206,7 +156,7 @@ TEST(Config, RejectsAMissingConfigFile) {
 }
 
 TEST(Config, RecordsEveryKeyInJson) {
-  const auto json = to_json(preset_for("bqhd"));
+  const auto json = to_json(Config{});
   EXPECT_EQ(json.size(), config_keys().size());
   EXPECT_EQ(json.at("dim"), 2000);
   EXPECT_EQ(json.at("resample"), "episode");

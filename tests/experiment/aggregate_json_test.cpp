@@ -11,6 +11,7 @@
 #include <iterator>
 
 #include "../support/scratch_directory.hpp"
+#include "../support/error_of.hpp"
 #include "hdrl/error.hpp"
 #include "synthetic_results.hpp"
 
@@ -28,12 +29,7 @@ std::string text_of(const fs::path& file) {
 }
 
 std::string error_of(const nlohmann::json& json) {
-  try {
-    aggregate_from_json(json);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::error_of([&] { aggregate_from_json(json); });
 }
 
 TEST(AggregateJson, GivesBackTheSameAggregate) {

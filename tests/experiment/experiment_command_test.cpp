@@ -15,7 +15,7 @@
 #include "../support/lines.hpp"
 #include "../support/scratch_directory.hpp"
 #include "../support/test_names.hpp"
-#include "hdrl/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/experiment/experiment_spec.hpp"
 

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "../support/scratch_directory.hpp"
+#include "../support/error_of.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
@@ -109,12 +110,7 @@ class BadExperimentFile : public testing::ScratchDirectoryTest {
  protected:
   std::string error_of(const std::string& text) {
     write_file("bad.toml", text);
-    try {
-      load_experiment(dir_, "bad", false);
-    } catch (const Error& e) {
-      return e.what();
-    }
-    return "no error";
+    return testing::error_of([&] { load_experiment(dir_, "bad", false); });
   }
 };
 

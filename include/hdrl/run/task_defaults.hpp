@@ -8,7 +8,7 @@
 #include <variant>
 #include <vector>
 
-#include "hdrl/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/config.hpp"
 
 namespace hdrl {

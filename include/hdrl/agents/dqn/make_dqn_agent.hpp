@@ -7,7 +7,6 @@
 #include <memory>
 
 #include "hdrl/agent.hpp"
-#include "hdrl/algorithms.hpp"
 #include "hdrl/config.hpp"
 
 namespace hdrl {

@@ -1,13 +1,16 @@
 #pragma once
 
-// The algorithms --algo accepts, declared once: each one's name, family and preset (its
-// hyperparameters over the Config defaults). The family picks the agent that runs it
-// (make_agent) and the task defaults that apply to it (task_defaults.hpp). A new algorithm of
-// an existing family is one more entry here.
+// The algorithms --algo accepts, declared once: each one's name, family, preset (its
+// hyperparameters over the Config defaults) and the factory of the agent that runs it. The
+// family picks the task defaults that apply to it (task_defaults.hpp). A new algorithm is one
+// more entry here, plus its agent's own files.
 
+#include <cstdint>
+#include <memory>
 #include <string_view>
 #include <vector>
 
+#include "hdrl/agent.hpp"
 #include "hdrl/config.hpp"
 
 namespace hdrl {
@@ -17,10 +20,15 @@ enum class AlgorithmFamily {
   dqn,  // the DQN baselines (docs/method.md §6); only a build with LibTorch can run them
 };
 
+// Builds the agent from a complete config; throws hdrl::Error for an invalid one.
+using AgentFactory = std::unique_ptr<Agent> (*)(const Config& config, int observation_size,
+                                                int action_count, std::uint64_t seed);
+
 struct Algorithm {
   std::string_view name;
   AlgorithmFamily family;
   Config (*preset)();
+  AgentFactory make;
 };
 
 // Every algorithm, HDC first, in the order help texts and errors list them.
@@ -34,5 +42,9 @@ const std::vector<std::string_view>& dqn_algorithms();
 const std::vector<std::string_view>& all_algorithms();
 // The named algorithm's preset; throws hdrl::Error for an unknown name.
 Config preset_for(std::string_view algorithm);
+// The agent named by --algo, built from a complete config. Throws hdrl::Error for an unknown
+// algorithm or an invalid config.
+std::unique_ptr<Agent> make_agent(std::string_view algorithm, const Config& config,
+                                  int observation_size, int action_count, std::uint64_t seed);
 
 }  // namespace hdrl

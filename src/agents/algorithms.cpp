@@ -1,8 +1,10 @@
-#include "hdrl/algorithms.hpp"
+#include "hdrl/agents/algorithms.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "hdrl/agents/dqn/make_dqn_agent.hpp"
+#include "hdrl/agents/hdc_agent.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
@@ -62,6 +64,11 @@ Config dqn_ensemble_preset(Resample resample) {
   return config;
 }
 
+std::unique_ptr<Agent> make_hdc_agent(const Config& config, int observation_size, int action_count,
+                                      std::uint64_t seed) {
+  return std::make_unique<HdcAgent>(config, observation_size, action_count, seed);
+}
+
 std::vector<std::string_view> names_of(const std::vector<Algorithm>& entries) {
   std::vector<std::string_view> names;
   for (const auto& entry : entries) names.push_back(entry.name);
@@ -80,12 +87,16 @@ std::vector<std::string_view> names_in(AlgorithmFamily family) {
 
 const std::vector<Algorithm>& algorithms() {
   static const std::vector<Algorithm> table{
-      {"qhd", AlgorithmFamily::hdc, qhd_preset},
-      {"tqhd", AlgorithmFamily::hdc, [] { return hdc_ensemble_preset(Resample::step); }},
-      {"bqhd", AlgorithmFamily::hdc, [] { return hdc_ensemble_preset(Resample::episode); }},
-      {"ddqn", AlgorithmFamily::dqn, ddqn_preset},
-      {"tdqn", AlgorithmFamily::dqn, [] { return dqn_ensemble_preset(Resample::step); }},
-      {"bdqn", AlgorithmFamily::dqn, [] { return dqn_ensemble_preset(Resample::episode); }},
+      {"qhd", AlgorithmFamily::hdc, qhd_preset, make_hdc_agent},
+      {"tqhd", AlgorithmFamily::hdc, [] { return hdc_ensemble_preset(Resample::step); },
+       make_hdc_agent},
+      {"bqhd", AlgorithmFamily::hdc, [] { return hdc_ensemble_preset(Resample::episode); },
+       make_hdc_agent},
+      {"ddqn", AlgorithmFamily::dqn, ddqn_preset, make_dqn_agent},
+      {"tdqn", AlgorithmFamily::dqn, [] { return dqn_ensemble_preset(Resample::step); },
+       make_dqn_agent},
+      {"bdqn", AlgorithmFamily::dqn, [] { return dqn_ensemble_preset(Resample::episode); },
+       make_dqn_agent},
   };
   return table;
 }
@@ -114,5 +125,10 @@ const std::vector<std::string_view>& all_algorithms() {
 }
 
 Config preset_for(std::string_view algorithm) { return find_algorithm(algorithm).preset(); }
+
+std::unique_ptr<Agent> make_agent(std::string_view algorithm, const Config& config,
+                                  int observation_size, int action_count, std::uint64_t seed) {
+  return find_algorithm(algorithm).make(config, observation_size, action_count, seed);
+}
 
 }  // namespace hdrl
