@@ -24,8 +24,9 @@ void add_envs_command(CLI::App& app) {
                              "description");
     for (const auto& info : infos) {
       // A family such as Chain-N has sizes that depend on N; its description says how.
-      const std::string observation =
-          info.observation_size == 0 ? "N" : std::to_string(info.observation_size);
+      const std::string observation = info.observation_size == 0
+                                          ? info.observation_size_in_n
+                                          : std::to_string(info.observation_size);
       const std::string limit = info.time_limit ? std::to_string(*info.time_limit) : "-";
       std::cout << fmt::format(fmt::runtime(format), info.name, observation, info.action_count,
                                limit, info.description);

@@ -5,6 +5,7 @@ add_library(hdrl_envs STATIC
   cartpole.cpp
   chain.cpp
   checks.cpp
+  deep_sea.cpp
   lunar_lander.cpp
   lunar_lander_world.cpp
   mountain_car.cpp

@@ -20,5 +20,7 @@ std::unique_ptr<Env> make_lunar_lander(const std::string& name, const EnvOptions
                                        LunarLanderConfig::Reward reward);
 // n is the length parsed from "Chain-N"; Chain takes no options.
 std::unique_ptr<Env> make_chain(const std::string& name, int n, const EnvOptions& options);
+// n is the grid's side parsed from "DeepSea-N"; DeepSea takes no options.
+std::unique_ptr<Env> make_deep_sea(const std::string& name, int n, const EnvOptions& options);
 
 }  // namespace hdrl::envs_detail

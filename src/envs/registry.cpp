@@ -58,30 +58,57 @@ const std::vector<Registration>& registrations() {
   return table;
 }
 
-constexpr std::string_view kChainPrefix = "Chain-";
-// Far beyond any chain the paper studies; keeps N + 8 and the observation's size sane.
-constexpr int kMaxChainLength = 1'000'000;
+// A family of environments sized by the N of its name, "Chain-20", "DeepSea-10".
+struct Family {
+  std::string_view prefix;  // the name up to N, "Chain-"
+  std::string_view n_is;    // what N counts, for errors
+  int min_n;
+  int max_n;
+  std::string_view observation_size;  // as a formula in N, for the listing
+  std::optional<int> (*time_limit)(int n);
+  std::string_view description;
+  std::unique_ptr<Env> (*make)(const std::string& name, int n, const EnvOptions& options);
+};
 
-// Chain-N: N states, N + 8 steps (see chain.hpp for why N + 8).
-int chain_time_limit(int n) { return n + 8; }
+// The upper bounds are far beyond any size the experiments study; they keep the time limit and
+// the observation's size (N for the chain, N * N for the sea) at most about a million.
+const std::vector<Family>& families() {
+  static const std::vector<Family> table{
+      // N + 8 steps: see chain.hpp for why.
+      {"Chain-", "the number of states", 2, 1'000'000, "N",
+       [](int n) -> std::optional<int> { return n + 8; },
+       "N >= 2 states in a row (Chain-10, Chain-20, ...); observation of size N, N + 8 steps",
+       envs_detail::make_chain},
+      // It terminates after N steps by itself, so it needs no time limit.
+      {"DeepSea-", "the grid's side", 1, 1'000, "N*N",
+       [](int) -> std::optional<int> { return std::nullopt; },
+       "bsuite's deep sea, an N x N grid with per-cell action mappings (DeepSea-10, ...); "
+       "one-hot observation of size N * N, N steps",
+       envs_detail::make_deep_sea},
+  };
+  return table;
+}
 
-int parse_chain_length(const std::string& name) {
-  const std::string_view digits = std::string_view(name).substr(kChainPrefix.size());
+int parse_size(const Family& family, const std::string& name) {
+  const std::string_view digits = std::string_view(name).substr(family.prefix.size());
   int n = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
   if (digits.empty() || error != std::errc{} || end != digits.data() + digits.size()) {
-    throw Error(fmt::format("'{}' is not Chain-N with N a whole number, such as Chain-20", name));
+    throw Error(fmt::format("'{}' is not {}N with N a whole number, such as {}20", name,
+                            family.prefix, family.prefix));
   }
-  if (n < 2 || n > kMaxChainLength) {
-    throw Error(fmt::format("{}: a chain has 2 to {} states, got {}", name, kMaxChainLength, n));
+  if (n < family.min_n || n > family.max_n) {
+    throw Error(fmt::format("{}: N, {}, is {} to {}, got {}", name, family.n_is, family.min_n,
+                            family.max_n, n));
   }
   return n;
 }
 
 std::unique_ptr<Env> with_limits(std::unique_ptr<Env> env, const std::string& name,
-                                 int time_limit) {
-  return std::make_unique<TimeLimit>(std::make_unique<OrderEnforcing>(std::move(env), name),
-                                     time_limit);
+                                 std::optional<int> time_limit) {
+  auto ordered = std::make_unique<OrderEnforcing>(std::move(env), name);
+  if (!time_limit) return ordered;
+  return std::make_unique<TimeLimit>(std::move(ordered), *time_limit);
 }
 
 }  // namespace
@@ -92,9 +119,11 @@ std::unique_ptr<Env> make_env(const std::string& name, const EnvOptions& options
       return with_limits(registration.make(name, options), name, registration.time_limit);
     }
   }
-  if (name.starts_with(kChainPrefix)) {
-    const int n = parse_chain_length(name);
-    return with_limits(envs_detail::make_chain(name, n, options), name, chain_time_limit(n));
+  for (const auto& family : families()) {
+    if (name.starts_with(family.prefix)) {
+      const int n = parse_size(family, name);
+      return with_limits(family.make(name, n, options), name, family.time_limit(n));
+    }
   }
   std::string known;
   for (const auto& info : registered_envs()) known += (known.empty() ? "" : ", ") + info.name;
@@ -108,11 +137,13 @@ std::vector<EnvInfo> registered_envs() {
     infos.push_back({registration.name, env->observation_space().size(), env->action_space().n,
                      registration.time_limit, registration.description});
   }
-  // The chain's sizes depend on N, so the family is listed with observation_size 0 and no fixed
-  // time limit; the description says how they follow from N.
-  infos.push_back({"Chain-N", 0, 2, std::nullopt,
-                   "N >= 2 states in a row (Chain-10, Chain-20, ...); observation of size N, "
-                   "N + 8 steps"});
+  // A family's sizes depend on N, so it is listed once with observation_size 0 and no fixed
+  // time limit; its formula and description say how they follow from N.
+  for (const auto& family : families()) {
+    const auto example = family.make(std::string(family.prefix) + "N", family.min_n, {});
+    infos.push_back({std::string(family.prefix) + "N", 0, example->action_space().n, std::nullopt,
+                     std::string(family.description), std::string(family.observation_size)});
+  }
   return infos;
 }
 

@@ -131,7 +131,7 @@ TEST(EnvsCommand, ListsEveryEnvironmentWithItsSizesAndTimeLimit) {
   for (const char* row :
        {"CartPole-v1 +4 +2 +500", "CartPole-long +4 +2 +2000", "Acrobot-sparse +6 +3 +250",
         "MountainCar-v0 +2 +3 +200", "LunarLander-v3 +8 +4 +1000", "LunarLander-sparse +8 +4 +500",
-        "Chain-N +N +2 +-"}) {
+        "Chain-N +N +2 +-", "DeepSea-N +N\\*N +2 +-"}) {
     EXPECT_THAT(run.out, ::testing::ContainsRegex(row));
   }
 }

@@ -20,6 +20,13 @@ const EnvInfo& info_of(const std::vector<EnvInfo>& infos, const std::string& nam
   throw std::runtime_error(name + " is not registered");
 }
 
+bool is_family(const EnvInfo& info) { return info.observation_size == 0; }
+
+// A listed name that make_env accepts: a family's "Chain-N" becomes "Chain-10".
+std::string instance_of(const EnvInfo& info) {
+  return is_family(info) ? info.name.substr(0, info.name.size() - 1) + "10" : info.name;
+}
+
 TEST(Registry, ListsEveryEnvironmentWithItsSizesAndTimeLimit) {
   const auto infos = registered_envs();
   struct Expected {
@@ -39,17 +46,28 @@ TEST(Registry, ListsEveryEnvironmentWithItsSizesAndTimeLimit) {
     EXPECT_EQ(info.time_limit, expected.time_limit);
     EXPECT_FALSE(info.description.empty());
   }
-  EXPECT_EQ(info_of(infos, "Chain-N").action_count, 2);
+  for (const char* family : {"Chain-N", "DeepSea-N"}) {
+    SCOPED_TRACE(family);
+    const EnvInfo& info = info_of(infos, family);
+    EXPECT_EQ(info.observation_size, 0U);
+    EXPECT_EQ(info.action_count, 2);
+    EXPECT_EQ(info.time_limit, std::nullopt);
+  }
+  EXPECT_EQ(info_of(infos, "Chain-N").observation_size_in_n, "N");
+  EXPECT_EQ(info_of(infos, "DeepSea-N").observation_size_in_n, "N*N");
 }
 
 TEST(Registry, EveryListedEnvironmentCanBeMadeWithTheListedSizes) {
   for (const auto& info : registered_envs()) {
-    if (info.name == "Chain-N") continue;
     SCOPED_TRACE(info.name);
-    const auto env = make_env(info.name);
-    EXPECT_EQ(env->reset(0).size(), info.observation_size);
+    const auto env = make_env(instance_of(info));
+    if (!is_family(info)) {
+      EXPECT_EQ(env->reset(0).size(), info.observation_size);
+    }
     EXPECT_EQ(env->action_space().n, info.action_count);
   }
+  EXPECT_EQ(make_env("Chain-10")->reset(0).size(), 10U);
+  EXPECT_EQ(make_env("DeepSea-10")->reset(0).size(), 100U);
 }
 
 // Holds the state fixed so that the episode can only end by truncation, and returns the step
@@ -74,6 +92,16 @@ TEST(Registry, EnforcesEachEnvironmentsTimeLimit) {
   EXPECT_EQ(truncation_step(*make_env("Chain-10"), {2}), 18);
 }
 
+TEST(Registry, LeavesDeepSeaToTerminateByItselfAfterNSteps) {
+  const auto env = make_env("DeepSea-10");
+  env->reset(0);
+  for (int step = 1; step <= 10; ++step) {
+    const StepResult result = env->step(0);
+    EXPECT_EQ(result.terminated, step == 10) << "step " << step;
+    EXPECT_FALSE(result.truncated) << "step " << step;
+  }
+}
+
 TEST(Registry, AcrobotSparsePaysZeroPerStepAndOneHundredAtTheGoal) {
   const auto env = make_env("Acrobot-sparse");
   env->reset(0);
@@ -89,7 +117,7 @@ TEST(Registry, AcrobotSparsePaysZeroPerStepAndOneHundredAtTheGoal) {
 
 TEST(Registry, EveryEnvironmentButLunarLanderCanRestoreAStateThroughItsWrappers) {
   for (const auto& info : registered_envs()) {
-    const std::string name = info.name == "Chain-N" ? "Chain-10" : info.name;
+    const std::string name = instance_of(info);
     SCOPED_TRACE(name);
     const auto env = make_env(name);
     ASSERT_EQ(env->restorable() != nullptr, !name.starts_with("LunarLander-"));
@@ -121,7 +149,8 @@ TEST(Registry, StepBeforeResetIsAnError) {
 TEST(Registry, AnUnknownNameIsAnErrorListingTheKnownOnes) {
   EXPECT_THAT([] { make_env("CartPole-v0"); },
               ThrowsMessage<Error>(AllOf(HasSubstr("unknown environment 'CartPole-v0'"),
-                                         HasSubstr("CartPole-v1"), HasSubstr("Chain-N"))));
+                                         HasSubstr("CartPole-v1"), HasSubstr("Chain-N"),
+                                         HasSubstr("DeepSea-N"))));
 }
 
 }  // namespace

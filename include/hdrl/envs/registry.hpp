@@ -1,6 +1,7 @@
 #pragma once
 
-// Environments by name, as Gymnasium's make(): "CartPole-v1", "Acrobot-sparse", "Chain-20", ...
+// Environments by name, as Gymnasium's make(): "CartPole-v1", "Acrobot-sparse", "Chain-20",
+// "DeepSea-10", ...
 
 #include <memory>
 #include <optional>
@@ -17,6 +18,7 @@ struct EnvInfo {
   int action_count = 0;
   std::optional<int> time_limit;  // steps before truncation; nullopt = none
   std::string description;
+  std::string observation_size_in_n{};  // a family's, as a formula in N ("N*N"); else empty
 };
 
 // Throws hdrl::Error naming the problem for an unknown name or an unknown or bad option.
@@ -26,8 +28,9 @@ struct EnvInfo {
 // every run is reproducible.
 std::unique_ptr<Env> make_env(const std::string& name, const EnvOptions& options = {});
 
-// Every registered name (Chain-N listed once, as "Chain-N": its sizes depend on N, so its
-// observation_size is 0 and its time_limit nullopt; the description says how they follow from N).
+// Every registered name. A family such as Chain-N is listed once, as "Chain-N": its sizes depend
+// on N, so its observation_size is 0 and its time_limit nullopt; observation_size_in_n and the
+// description say how they follow from N.
 std::vector<EnvInfo> registered_envs();
 
 }  // namespace hdrl
