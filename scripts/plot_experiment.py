@@ -145,46 +145,68 @@ def plot_step_time(experiment, path):
     save(fig, experiment, path)
 
 
-def chain_length(group):
-    return int(group["env"].split("-")[1])
+def size_of(group):
+    """N of a sized environment's name: 20 for Chain-20 or DeepSea-20."""
+    return int(group["env"].rsplit("-", 1)[1])
 
 
-def by_algo_over_length(experiment):
+def by_algo_over_size(experiment):
     lines = defaultdict(list)
     for group in experiment["groups"]:
         lines[group["algo"]].append(group)
     for groups in lines.values():
-        groups.sort(key=chain_length)
+        groups.sort(key=size_of)
     return lines
 
 
-def tick_every_length(experiment, axes):
-    lengths = sorted({chain_length(g) for g in experiment["groups"]})
+def tick_every_size(experiment, axes):
+    sizes = sorted({size_of(g) for g in experiment["groups"]})
     for ax in axes:
-        ax.set_xticks(lengths)
+        ax.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())  # a log axis would add some
+        ax.set_xticks(sizes, [str(n) for n in sizes])
 
 
-def plot_solved_vs_length(experiment, path):
+def fitted_exponent(points):
+    """The slope of log(episodes) against log(N), least squares: b of episodes ~ a N^b."""
+    if len({n for n, _ in points}) < 2:
+        return None
+    xs = [math.log(n) for n, _ in points]
+    ys = [math.log(e) for _, e in points]
+    x_mean, y_mean = sum(xs) / len(xs), sum(ys) / len(ys)
+    return (sum((x - x_mean) * (y - y_mean) for x, y in zip(xs, ys))
+            / sum((x - x_mean) ** 2 for x in xs))
+
+
+def plot_solved_vs_size(experiment, path, x_label, log_log=False):
+    """Seeds solved, and the episode that solved them, against N. On log-log axes a polynomial
+    cost is a straight line, whose fitted exponent the legend gives; an exponential one bends up."""
     fig, (solved_ax, episode_ax) = plt.subplots(1, 2, figsize=(11, 4))
-    for algo, groups in by_algo_over_length(experiment).items():
-        lengths = [chain_length(g) for g in groups]
+    for algo, groups in by_algo_over_size(experiment).items():
+        sizes = [size_of(g) for g in groups]
         kind = "--" if algo in DQN else "-"
-        solved_ax.plot(lengths, [100 * metric(g, "solved")["mean"] for g in groups], "o" + kind,
+        solved_ax.plot(sizes, [100 * metric(g, "solved")["mean"] for g in groups], "o" + kind,
                        label=algo.upper())
-        points = [(chain_length(g), metric(g, "solved_episode")["mean"]) for g in groups
+        points = [(size_of(g), metric(g, "solved_episode")["mean"]) for g in groups
                   if metric(g, "solved_episode")]
         if points:
-            episode_ax.plot(*zip(*points), "o" + kind, label=algo.upper())
+            exponent = fitted_exponent(points) if log_log else None
+            name = algo.upper() if exponent is None else f"{algo.upper()} (~N^{exponent:.1f})"
+            episode_ax.plot(*zip(*points), "o" + kind, label=name)
+    if log_log:
+        for ax in (solved_ax, episode_ax):
+            ax.set_xscale("log")
+        episode_ax.set_yscale("log")
+    solve = experiment["solve"]
     solved_ax.set_ylabel("seeds solved (%)")
-    episode_ax.set_ylabel("episode of the 50th optimal one (solved seeds)")
-    tick_every_length(experiment, (solved_ax, episode_ax))
-    finish(fig, (solved_ax, episode_ax), "chain length N", experiment, path)
+    episode_ax.set_ylabel(f"solved at episode ({solve['count']} returns >= {solve['return']:g})")
+    tick_every_size(experiment, (solved_ax, episode_ax))
+    finish(fig, (solved_ax, episode_ax), x_label, experiment, path)
 
 
 def plot_chain_cost(experiment, path):
     fig, (reward_ax, time_ax) = plt.subplots(1, 2, figsize=(11, 4))
-    for algo, groups in by_algo_over_length(experiment).items():
-        lengths = [chain_length(g) for g in groups]
+    for algo, groups in by_algo_over_size(experiment).items():
+        lengths = [size_of(g) for g in groups]
         kind = "o--" if algo in DQN else "o-"
         reward_ax.plot(lengths, [metric(g, "cumulative_return")["mean"] for g in groups], kind,
                        label=algo.upper())
@@ -193,7 +215,7 @@ def plot_chain_cost(experiment, path):
     reward_ax.set_ylabel("cumulative reward until the run ended")
     time_ax.set_ylabel("time per episode, ms")
     time_ax.set_yscale("log")
-    tick_every_length(experiment, (reward_ax, time_ax))
+    tick_every_size(experiment, (reward_ax, time_ax))
     finish(fig, (reward_ax, time_ax), "chain length N", experiment, path)
 
 
@@ -220,6 +242,7 @@ def main():
         sys.exit(__doc__)
     directory = Path(sys.argv[1])
     experiment = json.loads((directory / "aggregate.json").read_text())
+    family = envs_of(experiment)[0].rsplit("-", 1)[0]
     curves = read_curves(directory) if {"return_vs_episode", "return_vs_time"} & set(
         experiment["plots"]) else None
     drawers = {
@@ -229,7 +252,9 @@ def main():
         "final_return": lambda p: plot_final_return(experiment, p),
         "final_vs_value": lambda p: plot_final_vs_value(experiment, p),
         "step_time": lambda p: plot_step_time(experiment, p),
-        "solved_vs_length": lambda p: plot_solved_vs_length(experiment, p),
+        "solved_vs_length": lambda p: plot_solved_vs_size(experiment, p, "chain length N"),
+        "solve_vs_size": lambda p: plot_solved_vs_size(experiment, p, f"N of {family}-N",
+                                                       log_log=True),
         "chain_cost": lambda p: plot_chain_cost(experiment, p),
     }
     for name in experiment["plots"]:
