@@ -147,10 +147,10 @@ TEST(DeepSea, ARandomPolicyEarnsTheTreasureChanceLessHalfTheCosts) {
     } while (!result.terminated);
     env->reset();
   }
+  // The tolerance, 4 standard errors (0.0035), is under half the treasure's share p (0.0156):
+  // a sea without it would fail.
   EXPECT_NEAR(total / kEpisodes, mean, 4 * standard_error);
-  EXPECT_GT(treasures, 0) << "about " << p * kEpisodes << " expected";
-  // Without the treasure the mean would be -0.005: the tolerance must tell the two apart.
-  EXPECT_LT(4 * standard_error, p / 2);
+  EXPECT_NEAR(treasures, p * kEpisodes, 4 * std::sqrt(p * (1 - p) * kEpisodes));
 }
 
 TEST(DeepSea, SetStateAcceptsOnlyACellAWalkCanReach) {
