@@ -150,6 +150,11 @@ def size_of(group):
     return int(group["env"].rsplit("-", 1)[1])
 
 
+def family_of(experiment):
+    """The sized environments' common name: "DeepSea" for DeepSea-10, DeepSea-20, ..."""
+    return envs_of(experiment)[0].rsplit("-", 1)[0]
+
+
 def by_algo_over_size(experiment):
     lines = defaultdict(list)
     for group in experiment["groups"]:
@@ -242,7 +247,6 @@ def main():
         sys.exit(__doc__)
     directory = Path(sys.argv[1])
     experiment = json.loads((directory / "aggregate.json").read_text())
-    family = envs_of(experiment)[0].rsplit("-", 1)[0]
     curves = read_curves(directory) if {"return_vs_episode", "return_vs_time"} & set(
         experiment["plots"]) else None
     drawers = {
@@ -253,8 +257,8 @@ def main():
         "final_vs_value": lambda p: plot_final_vs_value(experiment, p),
         "step_time": lambda p: plot_step_time(experiment, p),
         "solved_vs_length": lambda p: plot_solved_vs_size(experiment, p, "chain length N"),
-        "solve_vs_size": lambda p: plot_solved_vs_size(experiment, p, f"N of {family}-N",
-                                                       log_log=True),
+        "solve_vs_size": lambda p: plot_solved_vs_size(
+            experiment, p, f"N of {family_of(experiment)}-N", log_log=True),
         "chain_cost": lambda p: plot_chain_cost(experiment, p),
     }
     for name in experiment["plots"]:
