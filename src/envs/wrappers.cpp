@@ -46,6 +46,22 @@ StepResult SparseReward::step(int action) {
   return result;
 }
 
+DelayedReward::DelayedReward(std::unique_ptr<Env> inner) : EnvWrapper(std::move(inner)) {}
+
+Observation DelayedReward::reset(std::optional<std::uint64_t> seed) {
+  unpaid_ = 0.0;
+  return EnvWrapper::reset(seed);
+}
+
+StepResult DelayedReward::step(int action) {
+  StepResult result = EnvWrapper::step(action);
+  unpaid_ += result.reward;
+  const bool episode_ends = result.terminated || result.truncated;
+  result.reward = episode_ends ? unpaid_ : 0.0;
+  if (episode_ends) unpaid_ = 0.0;  // paid once, even if stepped on past the end
+  return result;
+}
+
 OrderEnforcing::OrderEnforcing(std::unique_ptr<Env> inner, std::string name)
     : EnvWrapper(std::move(inner)), name_(std::move(name)) {}
 

@@ -84,6 +84,36 @@ TEST(SparseReward, PaysNothingUntilTheTerminatingStepWhichPaysTheGoalReward) {
   EXPECT_EQ(goal.reward, 100.0);
 }
 
+TEST(DelayedReward, PaysNothingUntilTheTerminatingStepWhichPaysTheWholeReturn) {
+  DelayedReward env(std::make_unique<CountingEnv>(3));
+  env.reset();
+  EXPECT_EQ(env.step(0).reward, 0.0);
+  EXPECT_EQ(env.step(0).reward, 0.0);
+  const StepResult last = env.step(0);
+  EXPECT_TRUE(last.terminated);
+  EXPECT_EQ(last.reward, 9.0);
+  EXPECT_EQ(last.info.goal_reached, true);
+  EXPECT_EQ(env.step(0).reward, 0.0) << "stepping on past the end pays nothing twice";
+}
+
+TEST(DelayedReward, OutsideATimeLimitPaysOnTheTruncatedStep) {
+  DelayedReward env(std::make_unique<TimeLimit>(std::make_unique<CountingEnv>(-1), 4));
+  env.reset();
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(env.step(0).reward, 0.0);
+  const StepResult last = env.step(0);
+  EXPECT_TRUE(last.truncated);
+  EXPECT_EQ(last.reward, 12.0);
+}
+
+TEST(DelayedReward, StartsEachEpisodeOwingNothing) {
+  DelayedReward env(std::make_unique<CountingEnv>(2));
+  env.reset();
+  env.step(0);
+  env.reset();
+  env.step(0);
+  EXPECT_EQ(env.step(0).reward, 6.0) << "the step before the reset is not paid";
+}
+
 TEST(Wrappers, CarryTheInfoOfTheStepTheyWrapThrough) {
   TimeLimit env(std::make_unique<SparseReward>(std::make_unique<CountingEnv>(2), 7.0), 2);
   env.reset();

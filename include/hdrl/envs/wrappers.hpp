@@ -1,7 +1,8 @@
 #pragma once
 
 // Wrappers change one aspect of an environment and forward the rest, so they compose:
-// TimeLimit(SparseReward(OrderEnforcing(Acrobot))) is Acrobot-sparse.
+// TimeLimit(SparseReward(OrderEnforcing(Acrobot))) is Acrobot-sparse, and
+// DelayedReward(TimeLimit(OrderEnforcing(LunarLander))) is LunarLander-delayed.
 
 #include <memory>
 #include <string>
@@ -59,6 +60,22 @@ class SparseReward final : public EnvWrapper {
 
  private:
   double goal_reward_;
+};
+
+// The whole return paid late: 0 on every step but the one that ends the episode (terminated
+// or truncated), which pays the sum of the wrapped rewards since reset, added in double in step
+// order. It must wrap the TimeLimit, not sit inside it: from inside, the step the time limit
+// cuts short looks like any other, and a truncated episode's return would never be paid.
+// A state restored through it leaves the sum as it is, as TimeLimit leaves its step count.
+class DelayedReward final : public EnvWrapper {
+ public:
+  explicit DelayedReward(std::unique_ptr<Env> inner);
+
+  Observation reset(std::optional<std::uint64_t> seed = std::nullopt) override;
+  StepResult step(int action) override;
+
+ private:
+  double unpaid_ = 0.0;
 };
 
 // Gymnasium's OrderEnforcing: step before the first reset is an error (hdrl::Error naming the
