@@ -190,9 +190,18 @@ StepResult LunarLander::advance(int action) {
     terminated = true;
     reward = kLunarLanderAtRestReward;
   }
-  if (config_.reward == LunarLanderConfig::Reward::sparse)
-    reward = at_rest ? kLunarLanderAtRestReward : 0.0;
-  return {episode.observation, reward, terminated, false, {.landed = at_rest}};
+  switch (config_.reward) {
+    case LunarLanderConfig::Reward::shaped:
+      break;
+    case LunarLanderConfig::Reward::sparse:
+      reward = at_rest ? kLunarLanderAtRestReward : 0.0;
+      break;
+    case LunarLanderConfig::Reward::sparse_crash:
+      if (!terminated) reward = 0.0;  // a terminating step already pays -100 or +100
+      break;
+  }
+  const StepInfo info{.landed = at_rest, .crashed = world.hull_touched_moon() && !at_rest};
+  return {episode.observation, reward, terminated, false, info};
 }
 
 std::vector<double> LunarLander::state() const {

@@ -16,15 +16,25 @@ namespace {
 // Builds the environment without its time limit; `name` is the registered name, for errors.
 using Factory = std::function<std::unique_ptr<Env>(const std::string& name, const EnvOptions&)>;
 
+// Wraps the time-limited environment, for a wrapper that must see truncation.
+using OuterWrapper = std::function<std::unique_ptr<Env>(std::unique_ptr<Env> time_limited)>;
+
 struct Registration {
   std::string name;
   int time_limit;
   std::string description;
   Factory make;
+  OuterWrapper wrap_time_limited = nullptr;
 };
 
 // Acrobot-sparse's reward on reaching the goal (docs/method.md §7).
 constexpr double kSparseGoalReward = 100.0;
+
+Factory lunar_lander(LunarLanderConfig::Reward reward) {
+  return [reward](const std::string& name, const EnvOptions& options) {
+    return envs_detail::make_lunar_lander(name, options, reward);
+  };
+}
 
 // One line per environment. A new environment adds its factory to factories.hpp and a line here.
 const std::vector<Registration>& registrations() {
@@ -46,13 +56,20 @@ const std::vector<Registration>& registrations() {
       {"LunarLander-v3", 1000,
        "Gymnasium's LunarLander-v3 on Box2D 2.4; options gravity, enable_wind, wind_power, "
        "turbulence_power",
-       [](const std::string& name, const EnvOptions& options) {
-         return envs_detail::make_lunar_lander(name, options, LunarLanderConfig::Reward::shaped);
-       }},
+       lunar_lander(LunarLanderConfig::Reward::shaped)},
       {"LunarLander-sparse", 500,
        "LunarLander-v3 paying +100 on coming to rest and 0 otherwise; LunarLander-v3's options",
-       [](const std::string& name, const EnvOptions& options) {
-         return envs_detail::make_lunar_lander(name, options, LunarLanderConfig::Reward::sparse);
+       lunar_lander(LunarLanderConfig::Reward::sparse)},
+      {"LunarLander-sparse-crash", 500,
+       "LunarLander-v3 paying only its terminal outcomes, +100 at rest and -100 on a crash or "
+       "off screen; LunarLander-v3's options",
+       lunar_lander(LunarLanderConfig::Reward::sparse_crash)},
+      {"LunarLander-delayed", 500,
+       "LunarLander-v3 paying its whole return on the episode's last step, truncated or not; "
+       "LunarLander-v3's options",
+       lunar_lander(LunarLanderConfig::Reward::shaped),
+       [](std::unique_ptr<Env> time_limited) -> std::unique_ptr<Env> {
+         return std::make_unique<DelayedReward>(std::move(time_limited));
        }},
   };
   return table;
@@ -89,7 +106,9 @@ std::unique_ptr<Env> with_limits(std::unique_ptr<Env> env, const std::string& na
 std::unique_ptr<Env> make_env(const std::string& name, const EnvOptions& options) {
   for (const auto& registration : registrations()) {
     if (registration.name == name) {
-      return with_limits(registration.make(name, options), name, registration.time_limit);
+      auto env = with_limits(registration.make(name, options), name, registration.time_limit);
+      if (!registration.wrap_time_limited) return env;
+      return registration.wrap_time_limited(std::move(env));
     }
   }
   if (name.starts_with(kChainPrefix)) {

@@ -5,3 +5,4 @@ foreach(unit acrobot cartpole chain golden_replay mountain_car registry reset_dr
   target_link_libraries(${unit}_test PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 endforeach()
 hdrl_test(lunar_lander_test lunar_lander_test.cpp)
+hdrl_test(lunar_lander_readings_test lunar_lander_readings_test.cpp)

@@ -384,7 +384,7 @@ TEST(LunarLanderSparse, PaysOneHundredOnComingToRest) {
 
 // With almost no gravity and a seed whose push is weak (but not so weak that the lander would
 // fall asleep in mid-air), it drifts on screen until the time limit cuts it short.
-TEST(LunarLanderSparse, IsTruncatedAtFiveHundredStepsAndV3AtOneThousand) {
+TEST(LunarLanderSparse, IsTruncatedAtFiveHundredStepsLikeTheOtherReadingsAndV3AtOneThousand) {
   std::uint64_t seed = 0;
   for (LunarLander probe;; ++seed) {
     probe.reset(seed);
@@ -395,7 +395,8 @@ TEST(LunarLanderSparse, IsTruncatedAtFiveHundredStepsAndV3AtOneThousand) {
     }
   }
   for (const auto& [name, limit] :
-       {std::pair{"LunarLander-sparse", 500}, {"LunarLander-v3", 1000}}) {
+       {std::pair{"LunarLander-sparse", 500}, {"LunarLander-sparse-crash", 500},
+        {"LunarLander-delayed", 500}, {"LunarLander-v3", 1000}}) {
     SCOPED_TRACE(name);
     const auto env = make_env(name, {{"gravity", "-0.001"}});
     const Ending ending =

@@ -17,7 +17,8 @@
 
 namespace hdrl {
 
-// The registered variants: "LunarLander-v3" and "LunarLander-sparse".
+// The registered variants: "LunarLander-v3" and the paper's sparse task read three ways,
+// "LunarLander-sparse", "LunarLander-sparse-crash" and "LunarLander-delayed".
 inline bool is_lunar_lander(std::string_view env_name) {
   return env_name.starts_with("LunarLander-");
 }
@@ -29,7 +30,12 @@ struct LunarLanderConfig {
   enum class Reward {
     shaped,  // Gymnasium's: shaping differences, fuel costs, -100 on a crash, +100 at rest
     sparse,  // the paper's harder task: +100 at rest, 0 on every other step, crash included
+    // Only Gymnasium's terminal outcomes: +100 at rest, -100 on a crash or leaving the screen,
+    // 0 on every other step.
+    sparse_crash,
   };
+  // LunarLander-delayed is `shaped` with its return held back by DelayedReward (wrappers.hpp),
+  // which must see the time limit's truncation and so cannot live in the environment.
   double gravity = -10.0;  // m/s^2; Gymnasium requires -12 < gravity < 0
   bool enable_wind = false;
   double wind_power = 15.0;       // peak wind force, N
@@ -58,7 +64,9 @@ class LunarLander final : public Env {
   // it is seeded with 0.
   Observation reset(std::optional<std::uint64_t> seed = std::nullopt) override;
   // 0 no-op, 1 left orientation engine, 2 main engine, 3 right orientation engine. Its info:
-  // landed once the lander has come to rest (Box2D put it to sleep), the step that terminates.
+  // landed once the lander has come to rest (Box2D put it to sleep), crashed once the hull has
+  // hit the ground without coming to rest; either terminates, and so does leaving the screen,
+  // the terminating step on which neither is set.
   StepResult step(int action) override;
 
   const BoxSpace& observation_space() const override { return observation_space_; }
