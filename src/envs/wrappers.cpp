@@ -58,7 +58,7 @@ StepResult DelayedReward::step(int action) {
   unpaid_ += result.reward;
   const bool episode_ends = result.terminated || result.truncated;
   result.reward = episode_ends ? unpaid_ : 0.0;
-  if (episode_ends) unpaid_ = 0.0;  // paid once, even if stepped on past the end
+  if (episode_ends) unpaid_ = 0.0;  // paid once: past a time limit every step ends one
   return result;
 }
 

@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
 #include <functional>
 #include <span>
@@ -12,9 +11,9 @@
 #include <vector>
 
 #include "hdrl/agents/lunar_lander_heuristic.hpp"
-#include "hdrl/envs/lunar_lander.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/rng.hpp"
+#include "lunar_lander_drift.hpp"
 
 namespace hdrl {
 namespace {
@@ -141,24 +140,13 @@ TEST(LunarLanderDelayed, PaysLunarLanderV3sWholeReturnOnTheLastStepOnly) {
   }
 }
 
-// With almost no gravity and a seed whose push is weak (but not so weak that the lander would
-// fall asleep in mid-air), it drifts on screen until the time limit cuts it short.
 TEST(LunarLanderDelayed, PaysOnTheStepTheTimeLimitTruncates) {
-  std::uint64_t seed = 0;
-  for (LunarLander probe;; ++seed) {
-    probe.reset(seed);
-    const auto& draws = probe.reset_draws();
-    if (std::abs(draws.force_x) < 60 && std::abs(draws.force_y) < 60 &&
-        std::hypot(draws.force_x, draws.force_y) > 20) {
-      break;
-    }
-  }
-  const EnvOptions weak_gravity{{"gravity", "-0.001"}};
-  const Episode delayed = fly("LunarLander-delayed", seed, no_op, weak_gravity);
+  const std::uint64_t seed = testing::seed_with_a_weak_push();
+  const Episode delayed = fly("LunarLander-delayed", seed, no_op, testing::kAlmostNoGravity);
   ASSERT_EQ(delayed.steps.size(), 500U);
   EXPECT_TRUE(delayed.last().truncated);
   EXPECT_FALSE(delayed.last().terminated);
-  const Episode v3 = fly("LunarLander-v3", seed, no_op, weak_gravity);
+  const Episode v3 = fly("LunarLander-v3", seed, no_op, testing::kAlmostNoGravity);
   ASSERT_GT(v3.steps.size(), 500U) << "v3 flies on towards its own limit";
   const double v3_first_500 = return_of(std::span(v3.steps).first(500));
   EXPECT_NE(v3_first_500, 0.0) << "the drift itself pays";

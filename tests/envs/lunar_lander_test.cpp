@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "../support/test_names.hpp"
+#include "lunar_lander_drift.hpp"
 #include "hdrl/agents/lunar_lander_heuristic.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"
@@ -382,23 +383,13 @@ TEST(LunarLanderSparse, PaysOneHundredOnComingToRest) {
   EXPECT_EQ(landed_steps, 1);
 }
 
-// With almost no gravity and a seed whose push is weak (but not so weak that the lander would
-// fall asleep in mid-air), it drifts on screen until the time limit cuts it short.
 TEST(LunarLanderSparse, IsTruncatedAtFiveHundredStepsLikeTheOtherReadingsAndV3AtOneThousand) {
-  std::uint64_t seed = 0;
-  for (LunarLander probe;; ++seed) {
-    probe.reset(seed);
-    const auto& draws = probe.reset_draws();
-    if (std::abs(draws.force_x) < 60 && std::abs(draws.force_y) < 60 &&
-        std::hypot(draws.force_x, draws.force_y) > 20) {
-      break;
-    }
-  }
+  const std::uint64_t seed = testing::seed_with_a_weak_push();
   for (const auto& [name, limit] :
        {std::pair{"LunarLander-sparse", 500}, {"LunarLander-sparse-crash", 500},
         {"LunarLander-delayed", 500}, {"LunarLander-v3", 1000}}) {
     SCOPED_TRACE(name);
-    const auto env = make_env(name, {{"gravity", "-0.001"}});
+    const auto env = make_env(name, testing::kAlmostNoGravity);
     const Ending ending =
         run_until_done(*env, env->reset(seed), [](const Observation&) { return kNoop; });
     EXPECT_TRUE(ending.last.truncated);

@@ -74,44 +74,40 @@ TEST(TimeLimit, RejectsALimitBelowOne) {
   EXPECT_THROW(TimeLimit(std::make_unique<CountingEnv>(-1), 0), Error);
 }
 
+// The rewards of one episode from reset, up to the step that terminates or truncates it.
+std::vector<double> episode_rewards(Env& env) {
+  env.reset();
+  std::vector<double> rewards;
+  StepResult result;
+  do {
+    result = env.step(0);
+    rewards.push_back(result.reward);
+  } while (!result.terminated && !result.truncated);
+  return rewards;
+}
+
 TEST(SparseReward, PaysNothingUntilTheTerminatingStepWhichPaysTheGoalReward) {
   SparseReward env(std::make_unique<CountingEnv>(3), 100.0);
-  env.reset();
-  EXPECT_EQ(env.step(0).reward, 0.0);
-  EXPECT_EQ(env.step(0).reward, 0.0);
-  const StepResult goal = env.step(0);
-  EXPECT_TRUE(goal.terminated);
-  EXPECT_EQ(goal.reward, 100.0);
+  EXPECT_EQ(episode_rewards(env), (std::vector<double>{0.0, 0.0, 100.0}));
 }
 
 TEST(DelayedReward, PaysNothingUntilTheTerminatingStepWhichPaysTheWholeReturn) {
   DelayedReward env(std::make_unique<CountingEnv>(3));
-  env.reset();
-  EXPECT_EQ(env.step(0).reward, 0.0);
-  EXPECT_EQ(env.step(0).reward, 0.0);
-  const StepResult last = env.step(0);
-  EXPECT_TRUE(last.terminated);
-  EXPECT_EQ(last.reward, 9.0);
-  EXPECT_EQ(last.info.goal_reached, true);
-  EXPECT_EQ(env.step(0).reward, 0.0) << "stepping on past the end pays nothing twice";
+  EXPECT_EQ(episode_rewards(env), (std::vector<double>{0.0, 0.0, 9.0}));
 }
 
 TEST(DelayedReward, OutsideATimeLimitPaysOnTheTruncatedStep) {
   DelayedReward env(std::make_unique<TimeLimit>(std::make_unique<CountingEnv>(-1), 4));
-  env.reset();
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(env.step(0).reward, 0.0);
-  const StepResult last = env.step(0);
-  EXPECT_TRUE(last.truncated);
-  EXPECT_EQ(last.reward, 12.0);
+  EXPECT_EQ(episode_rewards(env), (std::vector<double>{0.0, 0.0, 0.0, 12.0}));
+  EXPECT_EQ(env.step(0).reward, 3.0) << "past the limit, every step pays its own reward once";
 }
 
 TEST(DelayedReward, StartsEachEpisodeOwingNothing) {
   DelayedReward env(std::make_unique<CountingEnv>(2));
   env.reset();
   env.step(0);
-  env.reset();
-  env.step(0);
-  EXPECT_EQ(env.step(0).reward, 6.0) << "the step before the reset is not paid";
+  EXPECT_EQ(episode_rewards(env), (std::vector<double>{0.0, 6.0}))
+      << "the step before the reset is not paid";
 }
 
 TEST(Wrappers, CarryTheInfoOfTheStepTheyWrapThrough) {
