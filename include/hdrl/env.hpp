@@ -31,7 +31,7 @@ struct DiscreteSpace {
 struct StepInfo {
   std::optional<bool> goal_reached{};   // the step ended in the task's goal
   std::optional<bool> landed{};         // LunarLander: the lander came to rest on this step
-  std::optional<bool> crashed{};        // LunarLander: the hull hit the ground on this step
+  std::optional<bool> crashed{};        // LunarLander: the hull hit the ground, not at rest
   std::optional<int> furthest_state{};  // Chain: the furthest state of the episode so far
 };
 

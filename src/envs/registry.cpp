@@ -30,6 +30,7 @@ struct Registration {
 // Acrobot-sparse's reward on reaching the goal (docs/method.md §7).
 constexpr double kSparseGoalReward = 100.0;
 
+// LunarLander with one reading of its reward; the reading is the registered name's, not an option.
 Factory lunar_lander(LunarLanderConfig::Reward reward) {
   return [reward](const std::string& name, const EnvOptions& options) {
     return envs_detail::make_lunar_lander(name, options, reward);

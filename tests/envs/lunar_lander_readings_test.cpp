@@ -46,12 +46,11 @@ Episode fly(const std::string& env_name, std::uint64_t seed, const Policy& polic
 Episode replay(const std::string& env_name, std::uint64_t seed, const std::vector<int>& actions,
                const EnvOptions& options = {}) {
   std::size_t next = 0;
-  return fly(env_name, seed, [&](const Observation&) { return actions.at(next++); }, options);
+  return fly(
+      env_name, seed, [&](const Observation&) { return actions.at(next++); }, options);
 }
 
-int heuristic(const Observation& observation) {
-  return lunar_lander_heuristic_action(observation);
-}
+int heuristic(const Observation& observation) { return lunar_lander_heuristic_action(observation); }
 int no_op(const Observation&) { return kNoop; }
 // The heuristic, told that the lander is 1.5 half-widths right of where it is, steers for a
 // point beyond the left edge.
@@ -125,9 +124,10 @@ TEST(LunarLanderSparseCrash, PaysLunarLanderV3sTerminalRewardOnlyOnTheTerminatin
 }
 
 TEST(LunarLanderDelayed, PaysLunarLanderV3sWholeReturnOnTheLastStepOnly) {
-  const std::vector<std::pair<const char*, Policy>> policies{
-      {"landing", heuristic}, {"crash", no_op}, {"off screen", off_screen},
-      {"random", random_actions(7)}};
+  const std::vector<std::pair<const char*, Policy>> policies{{"landing", heuristic},
+                                                             {"crash", no_op},
+                                                             {"off screen", off_screen},
+                                                             {"random", random_actions(7)}};
   for (const auto& [what, policy] : policies) {
     SCOPED_TRACE(what);
     const Episode v3 = fly("LunarLander-v3", 0, policy);
@@ -155,9 +155,8 @@ TEST(LunarLanderDelayed, PaysOnTheStepTheTimeLimitTruncates) {
 
 TEST(LunarLanderReadings, FlyLunarLanderV3sEpisodeForTheSameSeedAndActions) {
   for (const std::uint64_t seed : {0U, 4U}) {
-    for (const auto& [what, policy] :
-         std::vector<std::pair<const char*, Policy>>{{"landing", heuristic},
-                                                     {"random", random_actions(seed)}}) {
+    for (const auto& [what, policy] : std::vector<std::pair<const char*, Policy>>{
+             {"landing", heuristic}, {"random", random_actions(seed)}}) {
       SCOPED_TRACE(std::string(what) + ", seed " + std::to_string(seed));
       const Episode v3 = fly("LunarLander-v3", seed, policy);
       for (const char* reading :

@@ -11,10 +11,10 @@
 #include <numbers>
 
 #include "../support/test_names.hpp"
-#include "lunar_lander_drift.hpp"
 #include "hdrl/agents/lunar_lander_heuristic.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"
+#include "lunar_lander_drift.hpp"
 
 namespace hdrl {
 namespace {
@@ -385,9 +385,10 @@ TEST(LunarLanderSparse, PaysOneHundredOnComingToRest) {
 
 TEST(LunarLanderSparse, IsTruncatedAtFiveHundredStepsLikeTheOtherReadingsAndV3AtOneThousand) {
   const std::uint64_t seed = testing::seed_with_a_weak_push();
-  for (const auto& [name, limit] :
-       {std::pair{"LunarLander-sparse", 500}, {"LunarLander-sparse-crash", 500},
-        {"LunarLander-delayed", 500}, {"LunarLander-v3", 1000}}) {
+  for (const auto& [name, limit] : {std::pair{"LunarLander-sparse", 500},
+                                    {"LunarLander-sparse-crash", 500},
+                                    {"LunarLander-delayed", 500},
+                                    {"LunarLander-v3", 1000}}) {
     SCOPED_TRACE(name);
     const auto env = make_env(name, testing::kAlmostNoGravity);
     const Ending ending =

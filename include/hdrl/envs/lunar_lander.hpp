@@ -65,8 +65,8 @@ class LunarLander final : public Env {
   Observation reset(std::optional<std::uint64_t> seed = std::nullopt) override;
   // 0 no-op, 1 left orientation engine, 2 main engine, 3 right orientation engine. Its info:
   // landed once the lander has come to rest (Box2D put it to sleep), crashed once the hull has
-  // hit the ground without coming to rest; either terminates, and so does leaving the screen,
-  // the terminating step on which neither is set.
+  // hit the ground without coming to rest. Either ends the episode; leaving the screen ends it
+  // with neither.
   StepResult step(int action) override;
 
   const BoxSpace& observation_space() const override { return observation_space_; }
