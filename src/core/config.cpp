@@ -61,8 +61,8 @@ std::vector<ConfigKey> make_keys() {
        Range{0, 1 << 30}},
       {"epsilon_min", &Config::epsilon_min, "epsilon-greedy: final exploration rate", Range{0, 1}},
       {"obs_scale", &Config::obs_scale,
-       "HDC: per-dimension scale of the observation before encoding (the encoder's bandwidth); "
-       "empty = none; the DQNs ignore it",
+       "HDC: scale of the observation before encoding (the encoder's bandwidth): one value per "
+       "entry, or one value for every entry; empty = none; the DQNs ignore it",
        std::monostate{}},
       {"hidden_sizes", &Config::hidden_sizes,
        "DQNs: widths of the hidden ReLU layers of each network, input to output", std::monostate{}},

@@ -15,12 +15,18 @@ PhasorEncoder::PhasorEncoder(int input_size, int dim, bool bias_phase,
     throw Error(
         fmt::format("encoder needs a positive input size and dim, got {} and {}", input_size, dim));
   }
-  if (!obs_scale.empty() && obs_scale.size() != static_cast<std::size_t>(input_size)) {
-    throw Error(fmt::format("obs_scale has {} values but the observation has {}", obs_scale.size(),
-                            input_size));
+  const bool one_for_all = obs_scale.size() == 1;
+  if (!obs_scale.empty() && !one_for_all &&
+      obs_scale.size() != static_cast<std::size_t>(input_size)) {
+    throw Error(fmt::format(
+        "obs_scale has {} values but the observation has {} (give one value for every entry, or "
+        "one per entry)",
+        obs_scale.size(), input_size));
   }
   for (int j = 0; j < input_size; ++j) {
-    const double scale = obs_scale.empty() ? 1.0 : obs_scale[static_cast<std::size_t>(j)];
+    const double scale = obs_scale.empty() ? 1.0
+                         : one_for_all     ? obs_scale.front()
+                                           : obs_scale[static_cast<std::size_t>(j)];
     for (int d = 0; d < dim; ++d) theta_(j, d) = static_cast<float>(scale * rng.normal());
   }
   if (bias_phase) {

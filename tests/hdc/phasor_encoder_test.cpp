@@ -1,5 +1,6 @@
 #include "hdrl/hdc/phasor_encoder.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,6 +41,25 @@ TEST(PhasorEncoder, FoldsObsScaleIntoTheRowsOfTheta) {
     EXPECT_FLOAT_EQ(scaled.theta()(0, d), 3.0F * plain.theta()(0, d));
     EXPECT_FLOAT_EQ(scaled.theta()(1, d), 0.25F * plain.theta()(1, d));
   }
+}
+
+TEST(PhasorEncoder, ScalesEveryEntryByASingleObsScaleValueAsByTheSameValueRepeated) {
+  Pcg64 single_rng(9);
+  Pcg64 repeated_rng(9);
+  const std::vector<double> single{0.7};
+  const std::vector<double> repeated(5, 0.7);
+  const PhasorEncoder from_single(5, 128, true, single, single_rng);
+  const PhasorEncoder from_repeated(5, 128, true, repeated, repeated_rng);
+  RowMatrix states = RowMatrix::Random(3, 5) * 4.0F;
+  RowMatrix single_features;
+  RowMatrix repeated_features;
+  from_single.encode(states, single_features);
+  from_repeated.encode(states, repeated_features);
+  EXPECT_TRUE(from_single.theta() == from_repeated.theta());
+  EXPECT_TRUE(single_features == repeated_features);
+  Pcg64 plain_rng(9);
+  const PhasorEncoder plain(5, 128, true, {}, plain_rng);
+  EXPECT_FALSE(from_single.theta() == plain.theta());
 }
 
 TEST(PhasorEncoder, GivesUnitMagnitudeInEveryDimension) {
@@ -91,10 +111,12 @@ TEST(PhasorEncoder, MakesNearbyStatesSimilar) {
   EXPECT_NEAR(features.row(0).dot(features.row(1)) / 4000.0, std::exp(-0.045), 0.03);
 }
 
-TEST(PhasorEncoder, RejectsAnObsScaleOfTheWrongLength) {
+TEST(PhasorEncoder, RejectsAnObsScaleOfTheWrongLengthNamingBothLengths) {
   Pcg64 rng(1);
   const std::vector<double> scale{1.0, 2.0};
-  EXPECT_THROW(PhasorEncoder(4, 10, true, scale, rng), Error);
+  EXPECT_THAT([&] { PhasorEncoder(4, 10, true, scale, rng); },
+              ::testing::ThrowsMessage<Error>(
+                  ::testing::HasSubstr("obs_scale has 2 values but the observation has 4")));
 }
 
 TEST(PhasorEncoder, RejectsStatesOfTheWrongSize) {

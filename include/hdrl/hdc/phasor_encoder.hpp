@@ -14,8 +14,9 @@ namespace hdrl {
 
 class PhasorEncoder {
  public:
-  // obs_scale (empty or one value per input) scales the observation before encoding, which is
-  // the same as scaling the rows of Theta: it sets the kernel's bandwidth per dimension.
+  // obs_scale (empty, one value for every input, or one value per input) scales the observation
+  // before encoding, which is the same as scaling the rows of Theta: it sets the kernel's
+  // bandwidth per dimension. One value lets a single setting serve observations of any size.
   PhasorEncoder(int input_size, int dim, bool bias_phase, std::span<const double> obs_scale,
                 Pcg64& rng);
 
