@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Draws an experiment's plots from DIR/aggregate.json and DIR/curves.csv (hdrl experiment
-writes both, then runs this). One PNG per name in the experiment's "plots" list, in the paper's
-style: the 20-episode moving average, its mean over seeds as a line, one standard deviation
-either side shaded.
+writes both, then runs this), and the frontier from the trials' episodes.csv under DIR/trials/.
+One PNG per name in the experiment's "plots" list, in the paper's style: the 20-episode moving
+average, its mean over seeds as a line, one standard deviation either side shaded.
 
 usage: plot_experiment.py DIR
 """
@@ -224,6 +224,72 @@ def plot_chain_cost(experiment, path):
     finish(fig, (reward_ax, time_ax), "chain length N", experiment, path)
 
 
+# The state that ends the task, by family and N: Chain's states run from 1 to N, DeepSea's
+# columns from 0 to N - 1.
+GOAL_STATE = {"Chain": lambda n: n, "DeepSea": lambda n: n - 1}
+FRONTIER_PANELS = 3
+
+
+def frontier_of(episodes_file):
+    """The furthest state reached so far after each episode of one trial, or None without the
+    file (a group merged from an earlier aggregate) or its furthest_state column."""
+    if not episodes_file.is_file():
+        return None
+    with episodes_file.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows or "furthest_state" not in rows[0]:
+        return None
+    frontier = []
+    for row in rows:
+        state = int(row["furthest_state"])
+        frontier.append(max(state, frontier[-1]) if frontier else state)
+    return frontier
+
+
+def panel_sizes(experiment):
+    """The smallest, a middle and the largest N, or every N when there are few."""
+    sizes = sorted({size_of(g) for g in experiment["groups"]})
+    if len(sizes) <= FRONTIER_PANELS:
+        return sizes
+    return [sizes[0], sizes[len(sizes) // 2], sizes[-1]]
+
+
+def plot_frontier(experiment, directory, path):
+    """The furthest state reached so far against the episode: each seed thin, their mean thick.
+    A run that ended (solved) keeps its frontier in the mean. Deep exploration is a frontier that
+    reaches the goal's line within few episodes."""
+    sizes = panel_sizes(experiment)
+    fig, axes = plt.subplots(1, len(sizes), figsize=(5.5 * len(sizes), 4), squeeze=False)
+    family = family_of(experiment)
+    for n, ax in zip(sizes, axes[0]):
+        longest = 1
+        for group in (g for g in experiment["groups"] if size_of(g) == n):
+            trial = directory / "trials" / group["variant"] / group["algo"] / group["env"]
+            frontiers = [f for f in (frontier_of(trial / f"seed-{s}" / "episodes.csv")
+                                     for s in group["seeds"]) if f]
+            if not frontiers:
+                continue
+            episodes = max(len(f) for f in frontiers)
+            longest = max(longest, episodes)
+            kind = style(group)
+            (line,) = ax.plot([], [], kind, lw=2, label=label(group, experiment))
+            for frontier in frontiers:
+                ax.plot(range(1, len(frontier) + 1), frontier, kind, lw=0.6, alpha=0.35,
+                        color=line.get_color())
+            carried = [f + [f[-1]] * (episodes - len(f)) for f in frontiers]
+            line.set_data(range(1, episodes + 1),
+                          [sum(c[e] for c in carried) / len(carried) for e in range(episodes)])
+        ax.axhline(GOAL_STATE[family](n), color="grey", ls=":", lw=1, label="goal")
+        if longest >= 100:
+            ax.set_xscale("log")
+        else:
+            ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
+        ax.set_xlim(1, longest)
+        ax.set_title(f"{family}-{n}")
+        ax.set_ylabel("furthest state reached so far")
+    finish(fig, axes[0], "episode", experiment, path)
+
+
 def finish(fig, axes, x_label, experiment, path):
     for ax in axes:
         ax.set_xlabel(x_label)
@@ -260,6 +326,7 @@ def main():
         "solve_vs_size": lambda p: plot_solved_vs_size(
             experiment, p, f"N of {family_of(experiment)}-N", log_log=True),
         "chain_cost": lambda p: plot_chain_cost(experiment, p),
+        "frontier": lambda p: plot_frontier(experiment, directory, p),
     }
     for name in experiment["plots"]:
         drawers[name](directory / f"{name}.png")

@@ -30,27 +30,48 @@ double parse_number(std::string_view text, const fs::path& file, int line) {
   return value;
 }
 
+std::vector<std::string_view> fields_of(std::string_view line) {
+  std::vector<std::string_view> fields;
+  for (std::size_t comma; (comma = line.find(',')) != std::string_view::npos;) {
+    fields.push_back(line.substr(0, comma));
+    line.remove_prefix(comma + 1);
+  }
+  fields.push_back(line);
+  return fields;
+}
+
+// Columns are found by name, so that a file with furthest_state and one without both read.
 void read_episodes(const fs::path& file, TrialResult& result) {
   std::ifstream in(file);
   if (!in) throw Error(fmt::format("cannot read '{}'", file.string()));
+  std::string header;
+  if (!std::getline(in, header)) throw Error(fmt::format("{}:1: no header", file.string()));
+  const std::vector<std::string_view> names = fields_of(header);
+  auto column = [&](std::string_view name) -> std::optional<std::size_t> {
+    const auto found = std::find(names.begin(), names.end(), name);
+    if (found == names.end()) return std::nullopt;
+    return static_cast<std::size_t>(found - names.begin());
+  };
+  auto required_column = [&](std::string_view name) {
+    if (const auto found = column(name)) return *found;
+    throw Error(
+        fmt::format("{}:1: the header '{}' has no column '{}'", file.string(), header, name));
+  };
+  const std::size_t return_column = required_column("return");
+  const std::size_t wall_column = required_column("wall_seconds");
+  const std::optional<std::size_t> furthest_column = column(kFurthestStateColumn);
   std::string line;
-  if (!std::getline(in, line) || line != kEpisodesHeader) {
-    throw Error(fmt::format("{}:1: expected the header '{}'", file.string(), kEpisodesHeader));
-  }
   for (int number = 2; std::getline(in, line); ++number) {
-    std::vector<std::string_view> fields;
-    std::string_view rest = line;
-    for (std::size_t comma; (comma = rest.find(',')) != std::string_view::npos;) {
-      fields.push_back(rest.substr(0, comma));
-      rest.remove_prefix(comma + 1);
+    const std::vector<std::string_view> fields = fields_of(line);
+    if (fields.size() != names.size()) {
+      throw Error(fmt::format("{}:{}: expected {} fields, got {}", file.string(), number,
+                              names.size(), fields.size()));
     }
-    fields.push_back(rest);
-    if (fields.size() != 5) {
-      throw Error(fmt::format("{}:{}: expected 5 fields, got {}", file.string(), number,
-                              fields.size()));
+    result.returns.push_back(parse_number(fields[return_column], file, number));
+    result.wall_seconds.push_back(parse_number(fields[wall_column], file, number));
+    if (furthest_column) {
+      result.furthest_states.push_back(parse_number(fields[*furthest_column], file, number));
     }
-    result.returns.push_back(parse_number(fields[1], file, number));
-    result.wall_seconds.push_back(parse_number(fields[4], file, number));
   }
 }
 
@@ -71,6 +92,10 @@ std::map<std::string, double> trial_metrics(const TrialResult& result) {
       {"seconds_per_episode", wall / std::max(episodes, 1.0)},
   };
   if (!result.returns.empty()) metrics["final_return"] = moving_average_curve(result.returns).back();
+  if (!result.furthest_states.empty()) {
+    metrics["furthest_state"] =
+        *std::max_element(result.furthest_states.begin(), result.furthest_states.end());
+  }
   if (summary.contains("solved_episode")) {
     const bool solved = !summary["solved_episode"].is_null();
     metrics["solved"] = solved ? 1.0 : 0.0;

@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 // The plots scripts/plot_experiment.py knows how to draw.
 const std::vector<std::string_view> kPlotKinds{
     "return_vs_episode", "return_vs_time",   "final_return", "final_vs_value",
-    "step_time",         "solved_vs_length", "chain_cost",   "solve_vs_size"};
+    "step_time",         "solved_vs_length", "chain_cost",   "solve_vs_size",
+    "frontier"};
 
 // Names become directory names: keep them to one path component of plain characters.
 bool is_plain_name(std::string_view name) {

@@ -22,20 +22,45 @@ RunRecorder::RunRecorder(const fs::path& directory, bool overwrite) : directory_
                       directory_.string(), name));
     }
   }
+  start_episodes(kEpisodesHeader);
+}
+
+// Truncates episodes.csv to `header`: it is only called before the first episode is written.
+void RunRecorder::start_episodes(std::string_view header) {
+  if (episodes_.is_open()) episodes_.close();
   episodes_.open(directory_ / "episodes.csv", std::ios::trunc);
   if (!episodes_) {
     throw Error(fmt::format("cannot write '{}'", (directory_ / "episodes.csv").string()));
   }
-  episodes_ << kEpisodesHeader << '\n' << std::flush;
+  episodes_ << header << '\n' << std::flush;
+  check_written();
+}
+
+void RunRecorder::check_written() const {
+  if (!episodes_) {
+    throw Error(fmt::format("writing '{}' failed", (directory_ / "episodes.csv").string()));
+  }
 }
 
 void RunRecorder::record(const EpisodeRecord& episode) {
+  const bool reports_furthest_state = episode.furthest_state.has_value();
+  if (!furthest_state_column_) {
+    furthest_state_column_ = reports_furthest_state;
+    if (reports_furthest_state) {
+      start_episodes(fmt::format("{},{}", kEpisodesHeader, kFurthestStateColumn));
+    }
+  }
+  if (reports_furthest_state != *furthest_state_column_) {
+    throw Error(fmt::format("episode {} {} furthest_state, unlike the first episode",
+                            episode.episode,
+                            reports_furthest_state ? "reports" : "does not report"));
+  }
   // Returns print exactly (shortest round-trip); wall time to the microsecond.
-  episodes_ << fmt::format("{},{},{},{},{:.6f}\n", episode.episode, episode.episode_return,
-                           episode.length, episode.total_steps, episode.wall_seconds)
-            << std::flush;
-  if (!episodes_)
-    throw Error(fmt::format("writing '{}' failed", (directory_ / "episodes.csv").string()));
+  std::string row = fmt::format("{},{},{},{},{:.6f}", episode.episode, episode.episode_return,
+                                episode.length, episode.total_steps, episode.wall_seconds);
+  if (reports_furthest_state) row += fmt::format(",{}", *episode.furthest_state);
+  episodes_ << row << '\n' << std::flush;
+  check_written();
 }
 
 void RunRecorder::write_summary(const nlohmann::json& summary) const {

@@ -36,6 +36,7 @@ RunTotals run_training(Env& env, Agent& agent, const RunLimits& limits, std::uin
       record.episode_return += result.reward;
       ++record.length;
       ++totals.total_steps;
+      record.furthest_state = result.info.furthest_state;
       done = result.terminated || result.truncated;
       observation = std::move(result.observation);
     }

@@ -5,6 +5,7 @@ hdrl_test(run_progress_test run_progress_test.cpp)
 hdrl_test(child_processes_test child_processes_test.cpp)
 hdrl_test(trial_runner_test trial_runner_test.cpp)
 hdrl_test(aggregate_json_test aggregate_json_test.cpp)
+hdrl_test(trial_result_test trial_result_test.cpp)
 hdrl_test(merge_aggregates_test merge_aggregates_test.cpp)
 hdrl_test(experiment_command_test experiment_command_test.cpp)
 # Experiments that run the DQN baselines are refused up front in a build without them.

@@ -62,12 +62,17 @@ TEST_P(QuickExperiment, WritesEveryTrialTheAggregateAndThePlots) {
   }
   ASSERT_EQ(result.exit_code, 0) << result.output;
 
+  // Chain and DeepSea report how far each episode got; the other environments do not.
+  auto reports_furthest_state = [](const std::string& env) {
+    return env.starts_with("Chain-") || env.starts_with("DeepSea-");
+  };
   std::set<std::tuple<std::string, std::string, std::string>> groups;
   for (const Trial& trial : spec.trials()) {
     const fs::path directory = out_ / trial.directory();
     const auto episodes = lines_of(read(directory / "episodes.csv"));
     ASSERT_GE(episodes.size(), 2U) << directory;
-    EXPECT_EQ(episodes.front(), "episode,return,length,total_steps,wall_seconds");
+    EXPECT_EQ(episodes.front(), std::string("episode,return,length,total_steps,wall_seconds") +
+                                    (reports_furthest_state(trial.env) ? ",furthest_state" : ""));
     const auto summary = nlohmann::json::parse(read(directory / "summary.json"));
     EXPECT_EQ(summary["algo"], trial.algo);
     EXPECT_EQ(summary["env"], trial.env);
@@ -95,6 +100,7 @@ TEST_P(QuickExperiment, WritesEveryTrialTheAggregateAndThePlots) {
       EXPECT_EQ(metrics[name]["values"].size(), spec.seeds) << name;
     }
     EXPECT_GT(metrics["us_per_step"]["median"].get<double>(), 0.0);
+    EXPECT_EQ(metrics.contains("furthest_state"), reports_furthest_state(group["env"]));
     if (spec.solve) {  // the chain: whether each run solved it
       for (const auto& solved : metrics["solved"]["values"]) {
         EXPECT_TRUE(solved == 0.0 || solved == 1.0);

@@ -29,10 +29,11 @@ using testing::ScriptedEnv;
 
 class TrainAndRecord : public testing::ScratchDirectoryTest {
  protected:
-  TrainingOutcome train(const TrainingPlan& plan, std::vector<int> action_by_episode = {}) {
+  TrainingOutcome train(const TrainingPlan& plan, std::vector<int> action_by_episode = {},
+                        Env* env = nullptr) {
     ScriptedAgent agent(std::move(action_by_episode));
     RunRecorder recorder(out(), true);
-    return train_and_record(env_, agent, plan, 7, recorder,
+    return train_and_record(env ? *env : env_, agent, plan, 7, recorder,
                             [&](const EpisodeRecord& episode, double mean_return_last20) {
                               progress_.push_back({episode.episode, mean_return_last20});
                             });
@@ -59,6 +60,29 @@ TEST_F(TrainAndRecord, WritesOneRowPerFinishedEpisodeWithTheStepsSoFar) {
   EXPECT_EQ(rows(), (std::vector<std::string>{"1,2,2,2", "2,4,2,4", "3,2,2,6"}));
   EXPECT_EQ(outcome.totals.episodes, 3);
   EXPECT_EQ(outcome.totals.total_steps, 7);
+}
+
+TEST_F(TrainAndRecord, WritesTodaysColumnsForAnEnvironmentWithoutAFurthestState) {
+  train({.episodes = 2});
+  EXPECT_EQ(lines_of(read(dir_ / "run" / "episodes.csv")).front(),
+            "episode,return,length,total_steps,wall_seconds");
+}
+
+TEST_F(TrainAndRecord, EndsEachRowWithTheFurthestStateOfTheEpisodesLastStep) {
+  ScriptedEnv env(2, /*reports_furthest_state=*/true);
+  train({.steps = 7}, {0, 1, 0, 1}, &env);
+  EXPECT_EQ(lines_of(read(dir_ / "run" / "episodes.csv")).front(),
+            "episode,return,length,total_steps,wall_seconds,furthest_state");
+  // Step 2 of episode e reports 10 e + 2; the fourth episode is cut at step 7 and not written.
+  EXPECT_EQ(rows(), (std::vector<std::string>{"1,2,2,2,12", "2,4,2,4,22", "3,2,2,6,32"}));
+}
+
+TEST_F(TrainAndRecord, RefusesAnEpisodeWithoutTheFurthestStateThatTheFirstReported) {
+  RunRecorder recorder(out(), true);
+  recorder.record({.episode = 1, .furthest_state = 3});
+  EXPECT_THAT([&] { recorder.record({.episode = 2}); },
+              ThrowsMessage<Error>(
+                  HasSubstr("episode 2 does not report furthest_state, unlike the first episode")));
 }
 
 TEST_F(TrainAndRecord, SolveRuleStopsAtTheEpisodeThatMakesCountAtOrAboveTheReturn) {

@@ -40,12 +40,22 @@ class ScratchDirectoryTest : public ::testing::Test {
     text << in.rdbuf();
     return text.str();
   }
-  // episodes.csv without its wall_seconds column: what reruns with the same seed must reproduce.
+  // episodes.csv without its wall_seconds column, wherever its header puts it: what reruns with
+  // the same seed must reproduce.
   static std::string without_wall_time(const std::string& csv) {
+    const std::size_t wall = csv.substr(0, csv.find('\n')).find("wall_seconds");
+    if (wall == std::string::npos) return csv;
+    const auto column = std::count(csv.begin(), csv.begin() + static_cast<long>(wall), ',');
+    auto without_column = [column](const std::string& line) {
+      std::size_t start = 0;
+      for (long c = 0; c < column; ++c) start = line.find(',', start) + 1;
+      const std::size_t end = line.find(',', start);
+      return end == std::string::npos ? line.substr(0, start - 1)
+                                      : line.substr(0, start) + line.substr(end + 1);
+    };
     std::istringstream in(csv);
-    std::string line;
     std::string result;
-    while (std::getline(in, line)) result += line.substr(0, line.rfind(',')) + "\n";
+    for (std::string line; std::getline(in, line);) result += without_column(line) + "\n";
     return result;
   }
 

@@ -15,10 +15,12 @@
 namespace hdrl::testing {
 
 // Episodes of `length` steps that end terminated and truncated by turns (the first terminated).
-// A step pays 1 + action and observes the number of steps taken in the episode.
+// A step pays 1 + action and observes the number of steps taken in the episode. With
+// reports_furthest_state, step t of episode e reports a furthest_state of 10 e + t.
 class ScriptedEnv final : public Env {
  public:
-  explicit ScriptedEnv(int length) : length_(length) {}
+  explicit ScriptedEnv(int length, bool reports_furthest_state = false)
+      : length_(length), reports_furthest_state_(reports_furthest_state) {}
   Observation reset(std::optional<std::uint64_t> seed) override {
     seeds.push_back(seed);
     t_ = 0;
@@ -28,8 +30,12 @@ class ScriptedEnv final : public Env {
     ++t_;
     const bool end = t_ == length_;
     const bool terminal_episode = seeds.size() % 2 == 1;
-    return {
+    StepResult result{
         {static_cast<float>(t_)}, 1.0 + action, end && terminal_episode, end && !terminal_episode};
+    if (reports_furthest_state_) {
+      result.info.furthest_state = 10 * static_cast<int>(seeds.size()) + t_;
+    }
+    return result;
   }
   const BoxSpace& observation_space() const override { return space_; }
   const DiscreteSpace& action_space() const override { return actions_; }
@@ -40,6 +46,7 @@ class ScriptedEnv final : public Env {
 
  private:
   int length_;
+  bool reports_furthest_state_;
   int t_ = 0;
   BoxSpace space_{{0.0F}, {100.0F}};
   DiscreteSpace actions_{2};

@@ -23,6 +23,8 @@ struct TrialResult {
   Trial trial;
   std::vector<double> returns{};
   std::vector<double> wall_seconds{};  // since the trial began, at each episode's end
+  // Each episode's furthest state, when the environment reports it; else empty.
+  std::vector<double> furthest_states{};
   nlohmann::json summary{};
 };
 

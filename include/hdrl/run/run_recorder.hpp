@@ -2,12 +2,16 @@
 
 // A run's files: DIR/episodes.csv, one row per finished episode, written and flushed as it
 // finishes (a killed run keeps every episode it finished), and DIR/summary.json at the end,
-// written to a temporary file first so that a reader never sees half of it.
+// written to a temporary file first so that a reader never sees half of it. episodes.csv has the
+// columns of kEpisodesHeader, and a last column furthest_state when the environment reports one
+// (the first episode tells: until it finishes, the file holds kEpisodesHeader alone).
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "hdrl/run/train_loop.hpp"
 
@@ -18,14 +22,20 @@ class RunRecorder {
   // Throws hdrl::Error if DIR already holds a run and overwrite is false, or cannot be written.
   RunRecorder(const std::filesystem::path& directory, bool overwrite);
 
+  // Throws hdrl::Error if the episode reports furthest_state and the first did not, or the
+  // other way round, or if the file cannot be written.
   void record(const EpisodeRecord& episode);
   void write_summary(const nlohmann::json& summary) const;
 
   const std::filesystem::path& directory() const { return directory_; }
 
  private:
+  void start_episodes(std::string_view header);
+  void check_written() const;
+
   std::filesystem::path directory_;
   std::ofstream episodes_;
+  std::optional<bool> furthest_state_column_;  // decided by the first episode
 };
 
 // The fields every summary.json shares: who ran where, and the run's totals.
@@ -34,5 +44,6 @@ nlohmann::json run_summary(const std::string& who_key, const std::string& who,
                            std::uint64_t seed, const RunTotals& totals);
 
 inline constexpr const char* kEpisodesHeader = "episode,return,length,total_steps,wall_seconds";
+inline constexpr const char* kFurthestStateColumn = "furthest_state";
 
 }  // namespace hdrl

@@ -18,6 +18,9 @@ struct EpisodeRecord {
   long long length = 0;
   long long total_steps = 0;  // environment steps since the run began, this episode included
   double wall_seconds = 0.0;  // since the run began
+  // The environment's info.furthest_state on the episode's last step (furthest since the reset),
+  // for an environment that reports one.
+  std::optional<int> furthest_state{};
 };
 
 // The run ends at whichever limit is reached first; an episode cut off by the step limit is not
