@@ -22,7 +22,16 @@ bool has_finished(const fs::path& out, const Trial& trial) {
   const fs::path directory = out / trial.directory();
   if (!fs::exists(directory / "summary.json")) return false;
   std::ifstream in(directory / "trial.json");
+  // A finished run whose settings cannot be read is refused as well: taking it as this trial
+  // could put another run's results into the aggregate. (A failed parse gives a discarded value,
+  // which compares neither equal nor unequal to anything, so it is tested for first.)
   const nlohmann::json identity = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (identity.is_discarded()) {
+    throw Error(fmt::format(
+        "'{}' holds a finished trial run whose trial.json is missing or unreadable, so its "
+        "settings are unknown: choose another --out, or delete that directory to run it again",
+        directory.string()));
+  }
   if (identity != identity_of(trial)) {
     throw Error(fmt::format(
         "'{}' holds a finished trial run with other settings than this experiment's: choose "

@@ -78,6 +78,23 @@ TEST_F(TrialDirectories, RefusesAFinishedTrialRunWithOtherSettings) {
   }
 }
 
+TEST_F(TrialDirectories, RefusesAFinishedTrialWhoseSettingsAreMissingOrUnreadable) {
+  const std::vector<Trial> trials = two_by_two();
+  finish(trials[0]);
+  finish(trials[1]);
+  fs::remove(dir_ / trials[0].directory() / "trial.json");
+  std::ofstream(dir_ / trials[1].directory() / "trial.json") << "{\"arguments\": [";
+  for (const Trial& damaged : {trials[0], trials[1]}) {
+    try {
+      pending_trials({damaged}, dir_);
+      FAIL() << "a finished trial of unknown settings was taken as finished";
+    } catch (const Error& e) {
+      EXPECT_THAT(e.what(), HasSubstr((dir_ / damaged.directory()).string()));
+      EXPECT_THAT(e.what(), HasSubstr("trial.json is missing or unreadable"));
+    }
+  }
+}
+
 TEST(FinishedConfigurations, LeaveOutWholeAConfigurationWithASeedPending) {
   const std::vector<Trial> trials = two_by_two();
   const FinishedConfigurations finished = finished_configurations(trials, {trials[3]});
