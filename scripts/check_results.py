@@ -89,7 +89,8 @@ def main():
         name, variant, algo, env, seed = trial.split(":")
         committed = committed_values(name, variant, algo, env, int(seed))
         rerun = rerun_values(binary, name, variant, algo, env, int(seed))
-        metrics = (committed.keys() | rerun.keys()) - TIMES
+        # A metric the committed aggregate predates (a newer build's addition) is no change.
+        metrics = committed.keys() - TIMES
         differing = sorted(m for m in metrics if committed.get(m) != rerun.get(m))
         compared = len(metrics)
         if differing:
