@@ -9,8 +9,8 @@
 #include <memory>
 #include <vector>
 
-#include "hdrl/agents/dqn/dqn_agent.hpp"
 #include "hdrl/agents/algorithms.hpp"
+#include "hdrl/agents/dqn/dqn_agent.hpp"
 
 namespace hdrl {
 namespace {

@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "hdrl/agents/hdc_agent.hpp"
 #include "hdrl/agents/algorithms.hpp"
+#include "hdrl/agents/hdc_agent.hpp"
 #include "hdrl/hdc/phasor_encoder.hpp"
 #include "hdrl/hdc/stacked_ensemble.hpp"
 

@@ -3,8 +3,8 @@
 
 #include <cstdio>
 
-#include "hdrl/agents/hdc_agent.hpp"
 #include "hdrl/agents/algorithms.hpp"
+#include "hdrl/agents/hdc_agent.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/run/moving_average.hpp"
 #include "hdrl/run/task_defaults.hpp"

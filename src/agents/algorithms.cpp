@@ -105,8 +105,8 @@ const Algorithm& find_algorithm(std::string_view name) {
   for (const auto& entry : algorithms()) {
     if (entry.name == name) return entry;
   }
-  throw Error(fmt::format("unknown algorithm '{}' (known: {})", name,
-                          fmt::join(all_algorithms(), ", ")));
+  throw Error(
+      fmt::format("unknown algorithm '{}' (known: {})", name, fmt::join(all_algorithms(), ", ")));
 }
 
 const std::vector<std::string_view>& hdc_algorithms() {

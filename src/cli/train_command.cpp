@@ -13,7 +13,6 @@
 #include "commands.hpp"
 #include "env_options.hpp"
 #include "hdrl/agents/algorithms.hpp"
-#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <type_traits>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "hdrl/error.hpp"
 
@@ -171,8 +171,8 @@ Choice parse_choice(std::string_view key, std::string_view text) {
   for (const auto& entry : choice_names(Choice{})) {
     if (entry.name == text) return entry.value;
   }
-  throw Error(fmt::format("config key '{}' = '{}' is not one of {}", key, text,
-                          choices_text<Choice>()));
+  throw Error(
+      fmt::format("config key '{}' = '{}' is not one of {}", key, text, choices_text<Choice>()));
 }
 
 std::string toml_type_error(std::string_view key, std::string_view wanted,
@@ -186,24 +186,22 @@ void set_from_toml(Config& config, const ConfigKey& key, const toml::node& node)
   std::visit(
       Overloaded{
           [&](int Config::*field) {
-            const auto value = node.value<int64_t>();
-            if (!node.is_integer() || !value)
-              throw Error(toml_type_error(key.name, "an integer", where));
-            if (*value < std::numeric_limits<int>::min() ||
-                *value > std::numeric_limits<int>::max())
-              throw Error(toml_type_error(key.name, "an integer that fits in 32 bits", where));
-            config.*field = static_cast<int>(*value);
+    const auto value = node.value<int64_t>();
+    if (!node.is_integer() || !value) throw Error(toml_type_error(key.name, "an integer", where));
+    if (*value < std::numeric_limits<int>::min() || *value > std::numeric_limits<int>::max())
+      throw Error(toml_type_error(key.name, "an integer that fits in 32 bits", where));
+    config.*field = static_cast<int>(*value);
           },
           [&](double Config::*field) {
-            const auto value = node.value<double>();
-            if (!value) throw Error(toml_type_error(key.name, "a number", where));
-            config.*field = *value;
+    const auto value = node.value<double>();
+    if (!value) throw Error(toml_type_error(key.name, "a number", where));
+    config.*field = *value;
           },
           [&](bool Config::*field) {
-            const auto value = node.value<bool>();
-            if (!node.is_boolean() || !value)
-              throw Error(toml_type_error(key.name, "true or false", where));
-            config.*field = *value;
+    const auto value = node.value<bool>();
+    if (!node.is_boolean() || !value)
+      throw Error(toml_type_error(key.name, "true or false", where));
+    config.*field = *value;
           },
           [&]<class Choice>(Choice Config::*field)
             requires std::is_enum_v<Choice>
@@ -212,50 +210,53 @@ void set_from_toml(Config& config, const ConfigKey& key, const toml::node& node)
             if (!node.is_string() || !value)
               throw Error(toml_type_error(key.name, "a string", where));
             config.*field = parse_choice<Choice>(key.name, *value);
-          },
-          [&](std::vector<double> Config::*field) {
-            const auto* array = node.as_array();
-            if (array == nullptr)
-              throw Error(toml_type_error(key.name, "an array of numbers", where));
-            std::vector<double> values;
-            for (const auto& element : *array) {
-              const auto value = element.value<double>();
-              if (!value) throw Error(toml_type_error(key.name, "an array of numbers", where));
-              values.push_back(*value);
-            }
-            config.*field = std::move(values);
-          },
-          [&](std::vector<int> Config::*field) {
-            const auto* array = node.as_array();
-            if (array == nullptr ||
-                (!array->empty() && !array->is_homogeneous(toml::node_type::integer)))
-              throw Error(toml_type_error(key.name, "an array of integers", where));
-            std::vector<int> values;
-            for (const auto& element : *array) {
-              const auto value = *element.value<int64_t>();
-              if (value < std::numeric_limits<int>::min() ||
-                  value > std::numeric_limits<int>::max())
-                throw Error(toml_type_error(key.name, "integers that fit in 32 bits", where));
-              values.push_back(static_cast<int>(value));
-            }
-            config.*field = std::move(values);
-          },
-      },
-      key.field);
 }
+,
+    [&](std::vector<double> Config::*field) {
+      const auto* array = node.as_array();
+      if (array == nullptr) throw Error(toml_type_error(key.name, "an array of numbers", where));
+      std::vector<double> values;
+      for (const auto& element : *array) {
+        const auto value = element.value<double>();
+        if (!value) throw Error(toml_type_error(key.name, "an array of numbers", where));
+        values.push_back(*value);
+      }
+      config.*field = std::move(values);
+    },
+    [&](std::vector<int> Config::*field) {
+      const auto* array = node.as_array();
+      if (array == nullptr || (!array->empty() && !array->is_homogeneous(toml::node_type::integer)))
+        throw Error(toml_type_error(key.name, "an array of integers", where));
+      std::vector<int> values;
+      for (const auto& element : *array) {
+        const auto value = *element.value<int64_t>();
+        if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
+          throw Error(toml_type_error(key.name, "integers that fit in 32 bits", where));
+        values.push_back(static_cast<int>(value));
+      }
+      config.*field = std::move(values);
+    },
+}  // namespace
+,
+      key.field);
+}  // namespace hdrl
 
 std::string type_name(const ConfigField& field) {
   return std::visit(
       Overloaded{
-          [](int Config::*) { return std::string("integer"); },
-          [](double Config::*) { return std::string("number"); },
-          [](bool Config::*) { return std::string("bool"); },
+          [](int Config::*) {
+    return std::string("integer"); },
+          [](double Config::*) {
+    return std::string("number"); },
+          [](bool Config::*) {
+    return std::string("bool"); },
           []<class Choice>(Choice Config::*)
             requires std::is_enum_v<Choice>
-          { return std::string("choice"); },
-          [](std::vector<double> Config::*) { return std::string("list of numbers"); },
-          [](std::vector<int> Config::*) { return std::string("list of integers"); },
-      },
+          { return std::string("choice");
+}
+, [](std::vector<double> Config::*) { return std::string("list of numbers"); },
+    [](std::vector<int> Config::*) { return std::string("list of integers"); },
+},
       field);
 }
 
@@ -292,19 +293,24 @@ const std::vector<ConfigKey>& config_keys() {
 void set_key(Config& config, std::string_view key_name, std::string_view value) {
   const auto& key = find_key(key_name);
   std::visit(Overloaded{
-                 [&](int Config::*field) { config.*field = parse_int(key.name, value); },
-                 [&](double Config::*field) { config.*field = parse_double(key.name, value); },
-                 [&](bool Config::*field) { config.*field = parse_bool(key.name, value); },
+                 [&](int Config::*field) {
+    config.*field = parse_int(key.name, value); },
+                 [&](double Config::*field) {
+    config.*field = parse_double(key.name, value); },
+                 [&](bool Config::*field) {
+    config.*field = parse_bool(key.name, value); },
                  [&]<class Choice>(Choice Config::*field)
                    requires std::is_enum_v<Choice>
-                 { config.*field = parse_choice<Choice>(key.name, trim(value)); },
-                 [&](std::vector<double> Config::*field) {
-                   config.*field = parse_list(key.name, value, parse_double);
-                 },
-                 [&](std::vector<int> Config::*field) {
-                   config.*field = parse_list(key.name, value, parse_int);
-                 },
-             },
+                 { config.*field = parse_choice<Choice>(key.name, trim(value));
+}
+,
+    [&](std::vector<double> Config::*field) {
+      config.*field = parse_list(key.name, value, parse_double);
+    },
+    [&](std::vector<int> Config::*field) {
+      config.*field = parse_list(key.name, value, parse_int);
+    },
+},
              key.field);
 }
 

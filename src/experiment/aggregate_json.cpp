@@ -23,9 +23,8 @@ std::optional<T> optional_of(const nlohmann::json& value) {
 }
 
 nlohmann::json configuration_json(const Configuration& configuration) {
-  return {{"variant", configuration.variant},
-          {"algo", configuration.algo},
-          {"env", configuration.env}};
+  return {
+      {"variant", configuration.variant}, {"algo", configuration.algo}, {"env", configuration.env}};
 }
 
 Configuration configuration_from_json(const nlohmann::json& json) {
@@ -57,12 +56,8 @@ MetricSummary metric_from_json(const nlohmann::json& json) {
 nlohmann::json group_json(const GroupSummary& group) {
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [name, metric] : group.metrics) metrics[name] = metric_json(metric);
-  return {{"variant", group.variant},
-          {"value", json_of(group.value)},
-          {"algo", group.algo},
-          {"env", group.env},
-          {"trials", group.seeds.size()},
-          {"seeds", group.seeds},
+  return {{"variant", group.variant}, {"value", json_of(group.value)}, {"algo", group.algo},
+          {"env", group.env},         {"trials", group.seeds.size()},  {"seeds", group.seeds},
           {"metrics", metrics}};
 }
 
@@ -72,7 +67,8 @@ void require_group_shape(const nlohmann::json& group) {
   for (const char* key : {"variant", "algo", "env"}) {
     if (!group.at(key).is_string()) throw Error(fmt::format("a group's \"{}\" is not text", key));
   }
-  if (!group.contains("value") || !group.at("seeds").is_array() || !group.at("metrics").is_object()) {
+  if (!group.contains("value") || !group.at("seeds").is_array() ||
+      !group.at("metrics").is_object()) {
     throw Error("a group lacks its value, seeds or metrics");
   }
   const std::string name = name_of(configuration_from_json(group));
@@ -80,11 +76,10 @@ void require_group_shape(const nlohmann::json& group) {
     throw Error(fmt::format("{}'s trials are not as many as its seeds", name));
   }
   for (const auto& [metric, spread] : group.at("metrics").items()) {
-    const bool well_formed =
-        spread.at("n").is_number_integer() && spread.at("mean").is_number() &&
-        (spread.at("sd").is_number() || spread.at("sd").is_null()) &&
-        spread.at("ci95").is_array() && spread.at("ci95").size() == 2 &&
-        spread.at("median").is_number() && spread.at("values").is_array();
+    const bool well_formed = spread.at("n").is_number_integer() && spread.at("mean").is_number() &&
+                             (spread.at("sd").is_number() || spread.at("sd").is_null()) &&
+                             spread.at("ci95").is_array() && spread.at("ci95").size() == 2 &&
+                             spread.at("median").is_number() && spread.at("values").is_array();
     if (!well_formed) throw Error(fmt::format("{}'s {} is not a spread", name, metric));
   }
 }

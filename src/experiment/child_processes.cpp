@@ -1,18 +1,17 @@
 #include "hdrl/experiment/child_processes.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <csignal>
-#include <cerrno>
-#include <cstring>
 #include <array>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 #include <map>
 #include <thread>
-
-#include <fmt/format.h>
 
 #include "hdrl/error.hpp"
 
@@ -63,7 +62,8 @@ pid_t spawn(const ChildCommand& command) {
   for (auto& argument : owned) argv.push_back(argument.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  const int error = posix_spawn(&pid, owned.front().c_str(), &actions, nullptr, argv.data(), environ);
+  const int error =
+      posix_spawn(&pid, owned.front().c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) {
     throw Error(fmt::format("cannot start '{}': {}", owned.front(), std::strerror(error)));
@@ -92,10 +92,10 @@ void run_children(const std::vector<ChildCommand>& commands, int jobs, const Chi
     if (g_stop_signal != 0) {
       for (const auto& [pid, child] : running) kill(pid, SIGTERM);
       for (const auto& [pid, child] : running) waitpid(pid, nullptr, 0);
-      throw Error(fmt::format("stopped by signal {}: {} running trials ended unfinished; a "
-                              "rerun finishes them and the {} not started",
-                              static_cast<int>(g_stop_signal), running.size(),
-                              commands.size() - next));
+      throw Error(
+          fmt::format("stopped by signal {}: {} running trials ended unfinished; a "
+                      "rerun finishes them and the {} not started",
+                      static_cast<int>(g_stop_signal), running.size(), commands.size() - next));
     }
     while (next < commands.size() && static_cast<int>(running.size()) < jobs) {
       running[spawn(commands[next])] = {next, Clock::now()};

@@ -67,9 +67,8 @@ FinishedConfigurations finished_configurations(const std::vector<Trial>& trials,
   std::set<std::tuple<std::string, std::string, std::string>> all;
   for (const Trial& trial : pending) unfinished.insert(configuration(trial));
   for (const Trial& trial : trials) all.insert(configuration(trial));
-  FinishedConfigurations finished{.trials = {},
-                                  .finished = all.size() - unfinished.size(),
-                                  .total = all.size()};
+  FinishedConfigurations finished{
+      .trials = {}, .finished = all.size() - unfinished.size(), .total = all.size()};
   std::copy_if(trials.begin(), trials.end(), std::back_inserter(finished.trials),
                [&](const Trial& trial) { return !unfinished.contains(configuration(trial)); });
   return finished;

@@ -30,8 +30,11 @@ std::optional<double> Forecast::expected(const Trial& trial) const {
 
 RunProgress::RunProgress(std::vector<Trial> pending, std::size_t finished_before, int jobs,
                          Clock::time_point start)
-    : pending_(std::move(pending)), done_(finished_before),
-      total_(finished_before + pending_.size()), jobs_(jobs), start_(start) {}
+    : pending_(std::move(pending)),
+      done_(finished_before),
+      total_(finished_before + pending_.size()),
+      jobs_(jobs),
+      start_(start) {}
 
 void RunProgress::started(std::size_t index, Clock::time_point at) { running_[index] = at; }
 
@@ -55,8 +58,8 @@ RunStatus RunProgress::status(Clock::time_point now) const {
     if (is_done) continue;
     const auto expected = forecast_.expected(pending_[i]);
     if (!expected) return status;
-    work += is_running ? std::max(*expected - seconds_between(running_.at(i), now), 0.0)
-                       : *expected;
+    work +=
+        is_running ? std::max(*expected - seconds_between(running_.at(i), now), 0.0) : *expected;
   }
   status.seconds_left = work / jobs_;
   return status;

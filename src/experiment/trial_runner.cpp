@@ -54,15 +54,16 @@ void run_trials(const fs::path& program, const std::vector<Trial>& pending,
                                              last_line(commands[index].log)));
             }
           },
-      .tick = events.tick ? std::function<void()>(
-                                [&] { events.tick(progress.status(Clock::now())); })
-                          : std::function<void()>(),
+      .tick = events.tick
+                  ? std::function<void()>([&] { events.tick(progress.status(Clock::now())); })
+                  : std::function<void()>(),
   };
   run_children(commands, jobs, child_events);
   if (!failures.empty()) {
-    throw Error(fmt::format("{} of {} trials failed (finished ones are kept; a rerun retries "
-                            "the rest):\n  {}",
-                            failures.size(), pending.size(), fmt::join(failures, "\n  ")));
+    throw Error(
+        fmt::format("{} of {} trials failed (finished ones are kept; a rerun retries "
+                    "the rest):\n  {}",
+                    failures.size(), pending.size(), fmt::join(failures, "\n  ")));
   }
 }
 

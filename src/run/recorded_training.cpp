@@ -12,8 +12,8 @@ namespace {
 
 // RunLimits' stop_when for the solve rule: true from the episode that meets it on, which it
 // writes to `solved_episode`.
-std::function<bool(const EpisodeRecord&)> stop_when_solved(const SolveRule& rule,
-                                                           std::optional<long long>& solved_episode) {
+std::function<bool(const EpisodeRecord&)> stop_when_solved(
+    const SolveRule& rule, std::optional<long long>& solved_episode) {
   if (!std::isfinite(rule.min_return) || rule.count <= 0) {
     throw Error(fmt::format(
         "a solve rule needs a finite return and a positive episode count, got {} and {}",

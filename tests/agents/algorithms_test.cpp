@@ -6,8 +6,8 @@
 #include <set>
 #include <string>
 
-#include "hdrl/agents/hdc_agent.hpp"
 #include "../support/error_of.hpp"
+#include "hdrl/agents/hdc_agent.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {

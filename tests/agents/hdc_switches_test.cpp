@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "hdrl/agents/hdc_agent.hpp"
 #include "hdrl/agents/algorithms.hpp"
+#include "hdrl/agents/hdc_agent.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/run/task_defaults.hpp"
 #include "hdrl/run/train_loop.hpp"

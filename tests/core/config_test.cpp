@@ -7,8 +7,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "../support/test_names.hpp"
 #include "../support/error_of.hpp"
+#include "../support/test_names.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {

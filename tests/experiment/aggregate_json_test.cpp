@@ -10,8 +10,8 @@
 #include <fstream>
 #include <iterator>
 
-#include "../support/scratch_directory.hpp"
 #include "../support/error_of.hpp"
+#include "../support/scratch_directory.hpp"
 #include "hdrl/error.hpp"
 #include "synthetic_results.hpp"
 
@@ -69,10 +69,9 @@ TEST(AggregateJson, ReadsTheAggregateOfAnOlderVersionWithoutAlgosEnvsAndLeftOut)
 
 class DamagedAggregate : public ::testing::Test {
  protected:
-  nlohmann::json json_ = to_json(hdrl::aggregate(testing::small_chain_experiment(),
-                                                 testing::synthetic_results(
-                                                     testing::small_chain_experiment()),
-                                                 true));
+  nlohmann::json json_ =
+      to_json(hdrl::aggregate(testing::small_chain_experiment(),
+                              testing::synthetic_results(testing::small_chain_experiment()), true));
 };
 
 TEST_F(DamagedAggregate, WithoutGroupsIsNoAggregate) {

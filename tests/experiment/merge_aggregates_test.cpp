@@ -36,8 +36,8 @@ class TwoSittingsMerged : public ::testing::Test {
 
 TEST_F(TwoSittingsMerged, GiveTheAggregateOfOneRunOfAllTheirConfigurations) {
   // bqhd's sitting came later; the merge has the experiment's order, qhd first.
-  const Aggregate merged = merge_aggregates(spec_, aggregate_of("bqhd"), aggregate_of("qhd"),
-                                            "earlier.json");
+  const Aggregate merged =
+      merge_aggregates(spec_, aggregate_of("bqhd"), aggregate_of("qhd"), "earlier.json");
   EXPECT_EQ(merged, aggregate(spec_, testing::synthetic_results(spec_), true));
   EXPECT_TRUE(merged.left_out.empty());
 }

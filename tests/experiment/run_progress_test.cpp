@@ -43,7 +43,9 @@ class FourTrialsTwoAtATime : public ::testing::Test {
   const Clock::time_point start_{};
   RunProgress progress_{{trial_of("qhd", "Chain-10", 0), trial_of("qhd", "Chain-10", 1),
                          trial_of("qhd", "Chain-10", 2), trial_of("qhd", "Chain-10", 3)},
-                        /*finished_before=*/3, /*jobs=*/2, start_};
+                        /*finished_before=*/3,
+                        /*jobs=*/2,
+                        start_};
 };
 
 TEST_F(FourTrialsTwoAtATime, CountsTheTrialsFinishedBeforeAmongTheDone) {

@@ -71,8 +71,8 @@ TEST_F(TrialRunner, ReportsEachTrialAsItEndsCountingThoseFinishedBefore) {
 
 TEST_F(TrialRunner, NamesTheLogOfEveryFailedTrialOnceAllHaveEnded) {
   int ended = 0;
-  const TrialEvents events{.finished = [&](const Trial&, int, double, const RunStatus&) { ++ended; },
-                           .tick = {}};
+  const TrialEvents events{
+      .finished = [&](const Trial&, int, double, const RunStatus&) { ++ended; }, .tick = {}};
   try {
     run_trials("/bin/false", kTrials, 0, 1, dir_, events);
     FAIL() << "failed trials went unreported";

@@ -79,8 +79,11 @@ TEST(FeatureStore, RejectsGatheringASlotNotYetFilled) {
   FeatureStore store(4, 3);
   store.put(0, features(0.0F), features(0.0F));
   RowMatrix out;
-  EXPECT_THAT([&] { store.gather(std::vector<int>{0, 1}, out); },
-              ThrowsMessage<Error>(HasSubstr("holds 1 slots, asked for slot 1")));
+  EXPECT_THAT(
+      [&] {
+        store.gather(std::vector<int>{0, 1}, out);
+      },
+      ThrowsMessage<Error>(HasSubstr("holds 1 slots, asked for slot 1")));
 }
 
 }  // namespace

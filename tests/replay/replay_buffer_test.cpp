@@ -38,8 +38,8 @@ struct Numbered {
 
 int add_numbered(ReplayBuffer& buffer, int i, Pcg64& mask_rng) {
   const Numbered transition(i);
-  return buffer.add(transition.state, transition.action, transition.reward,
-                    transition.next_state, transition.terminated, mask_rng);
+  return buffer.add(transition.state, transition.action, transition.reward, transition.next_state,
+                    transition.terminated, mask_rng);
 }
 
 // A buffer that transitions 0 .. added - 1 went into, their masks drawn with a generator of
@@ -196,9 +196,9 @@ TEST(ReplayBuffer, PerEpisodeDrawSharesOneMaskAcrossAnEpisode) {
     EXPECT_EQ(mask_of(buffer, slot), expected[static_cast<std::size_t>(slot / 3)])
         << "slot " << slot;
   }
-  EXPECT_TRUE(std::any_of(expected.begin(), expected.end(),
-                          [&](const Mask& mask) { return mask != expected.front(); }))
-      << "the seed should give episodes different masks";
+  EXPECT_TRUE(std::any_of(expected.begin(), expected.end(), [&](const Mask& mask) {
+    return mask != expected.front();
+  })) << "the seed should give episodes different masks";
 }
 
 TEST(ReplayBuffer, PerEpisodeDrawWithoutStartEpisodeKeepsTheFirstMask) {

@@ -7,7 +7,6 @@
 
 #include "../support/test_names.hpp"
 #include "hdrl/agents/algorithms.hpp"
-#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/run/task_defaults.hpp"
 #include "hdrl/run/train_loop.hpp"

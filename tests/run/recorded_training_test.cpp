@@ -22,10 +22,10 @@ namespace hdrl {
 namespace {
 
 using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 using testing::lines_of;
 using testing::ScriptedAgent;
 using testing::ScriptedEnv;
+using ::testing::ThrowsMessage;
 
 class TrainAndRecord : public testing::ScratchDirectoryTest {
  protected:
@@ -124,10 +124,9 @@ TEST_F(TrainAndRecord, HasNoMeanReturnWhenNoEpisodeFinished) {
 }
 
 TEST_F(TrainAndRecord, RejectsASolveRuleThatCannotBeMet) {
-  for (const SolveRule rule : {SolveRule{.min_return = 1.0, .count = 0},
-                               SolveRule{.min_return = std::nan(""), .count = 3},
-                               SolveRule{.min_return = std::numeric_limits<double>::infinity(),
-                                         .count = 3}}) {
+  for (const SolveRule rule :
+       {SolveRule{.min_return = 1.0, .count = 0}, SolveRule{.min_return = std::nan(""), .count = 3},
+        SolveRule{.min_return = std::numeric_limits<double>::infinity(), .count = 3}}) {
     EXPECT_THAT([&] { train({.episodes = 2, .solve = rule}); },
                 ThrowsMessage<Error>(HasSubstr("a solve rule needs a finite return and a positive "
                                                "episode count")));

@@ -85,8 +85,8 @@ TEST(RunTraining, StopsAfterTheFirstEpisodeStopWhenAccepts) {
                            return e.episode > 1 && e.episode_return == 4.0;
                          }};
   std::vector<long long> recorded;
-  const RunTotals totals =
-      run_training(env, agent, limits, 0, [&](const EpisodeRecord& e) { recorded.push_back(e.episode); });
+  const RunTotals totals = run_training(
+      env, agent, limits, 0, [&](const EpisodeRecord& e) { recorded.push_back(e.episode); });
   EXPECT_EQ(totals.episodes, 4);
   EXPECT_EQ(asked, (std::vector<long long>{1, 2, 3, 4}));
   EXPECT_EQ(recorded, asked) << "the accepted episode is recorded too";

@@ -9,7 +9,6 @@
 #include <string>
 
 #include "hdrl/agents/algorithms.hpp"
-#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/run/moving_average.hpp"
 #include "hdrl/run/task_defaults.hpp"

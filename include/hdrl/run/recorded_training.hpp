@@ -11,8 +11,8 @@
 
 #include "hdrl/agent.hpp"
 #include "hdrl/env.hpp"
-#include "hdrl/run/run_recorder.hpp"
 #include "hdrl/run/moving_average.hpp"
+#include "hdrl/run/run_recorder.hpp"
 #include "hdrl/run/solve_rule.hpp"
 #include "hdrl/run/train_loop.hpp"
 
@@ -42,7 +42,6 @@ TrainingOutcome train_and_record(Env& env, Agent& agent, const TrainingPlan& pla
 // The summary.json fields of an outcome beside run_summary()'s: mean_return_last20 and, under a
 // solve rule, the rule and solved_episode (null when the rule was not met, as is that mean when
 // no episode finished).
-void add_outcome(nlohmann::json& summary, const TrainingPlan& plan,
-                 const TrainingOutcome& outcome);
+void add_outcome(nlohmann::json& summary, const TrainingPlan& plan, const TrainingOutcome& outcome);
 
 }  // namespace hdrl
