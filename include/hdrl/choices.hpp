@@ -19,6 +19,9 @@ enum class SyncUnit { steps, episodes };
 // default) or once per episode, shared by all of its transitions (the unoptimised original,
 // docs/method.md §5).
 enum class MaskDraw { per_transition, per_episode };
+// What prior_scale measures: the spread of a sub-model's prior Q-value over states (q), or the
+// standard deviation of each prior hypervector element, as the paper's text reads (element).
+enum class PriorUnit { q, element };
 
 template <class Choice>
 struct ChoiceName {
@@ -34,12 +37,15 @@ inline constexpr ChoiceName<SyncUnit> kSyncUnitNames[]{{SyncUnit::steps, "steps"
                                                        {SyncUnit::episodes, "episodes"}};
 inline constexpr ChoiceName<MaskDraw> kMaskDrawNames[]{{MaskDraw::per_transition, "step"},
                                                        {MaskDraw::per_episode, "episode"}};
+inline constexpr ChoiceName<PriorUnit> kPriorUnitNames[]{{PriorUnit::q, "q"},
+                                                         {PriorUnit::element, "element"}};
 
 // Every value of a choice with its name, found by overload on the choice's type.
 constexpr std::span<const ChoiceName<ModelInit>> choice_names(ModelInit) { return kModelInitNames; }
 constexpr std::span<const ChoiceName<Resample>> choice_names(Resample) { return kResampleNames; }
 constexpr std::span<const ChoiceName<SyncUnit>> choice_names(SyncUnit) { return kSyncUnitNames; }
 constexpr std::span<const ChoiceName<MaskDraw>> choice_names(MaskDraw) { return kMaskDrawNames; }
+constexpr std::span<const ChoiceName<PriorUnit>> choice_names(PriorUnit) { return kPriorUnitNames; }
 
 template <class Choice>
 constexpr std::string_view name_of(Choice choice) {

@@ -43,6 +43,7 @@ struct CommonConfig {
 struct HdcConfig {
   int dim = 2000;
   ModelInit model_init = ModelInit::normal;
+  PriorUnit prior_unit = PriorUnit::element;  // element keeps the committed results
   bool bias_phase = true;
   std::vector<double> obs_scale;  // empty: observations are encoded as they are
   bool pre_encode = false;
@@ -77,7 +78,7 @@ struct Range {
 // A key's member of Config (of one of its sections: the pointers convert to Config's).
 using ConfigField =
     std::variant<int Config::*, double Config::*, bool Config::*, ModelInit Config::*,
-                 Resample Config::*, SyncUnit Config::*, MaskDraw Config::*,
+                 Resample Config::*, SyncUnit Config::*, MaskDraw Config::*, PriorUnit Config::*,
                  std::vector<double> Config::*, std::vector<int> Config::*>;
 
 struct ConfigKey {

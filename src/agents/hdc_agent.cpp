@@ -1,10 +1,24 @@
 #include "hdrl/agents/hdc_agent.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "hdrl/agents/agent_support.hpp"
 
 namespace hdrl {
+namespace {
+
+// The standard deviation of each prior element that gives prior_scale its unit (docs/method.md
+// §4). Only the real half of a prior is drawn, so Q_P(s, a) = sum_d cos(phi_d) P_d / D; with the
+// phases spread over the circle, cos(phi_d) has variance 1/2 over states, and Q_P's spread is
+// sigma_e sqrt(D / 2) / D = sigma_e / sqrt(2D). A spread of prior_scale needs
+// sigma_e = prior_scale sqrt(2D).
+double prior_element_scale(const Config& config) {
+  if (config.prior_unit == PriorUnit::element) return config.prior_scale;
+  return config.prior_scale * std::sqrt(2.0 * config.dim);
+}
+
+}  // namespace
 
 HdcAgent::HdcAgent(const Config& config, int observation_size, int action_count, std::uint64_t seed)
     : OffPolicyAgent(config, observation_size, action_count, seed, config.mask_draw),
@@ -12,7 +26,7 @@ HdcAgent::HdcAgent(const Config& config, int observation_size, int action_count,
       init_rng_(Pcg64::for_stream(seed, kInitStream)),
       encoder_(observation_size, config.dim, config.bias_phase, config.obs_scale, init_rng_),
       ensemble_(config.ensemble_size, action_count, config.dim, config.model_init,
-                config.prior_scale, init_rng_),
+                prior_element_scale(config), init_rng_),
       features_(config.replay_capacity, 2 * config.dim) {}
 
 void HdcAgent::encode_latest(std::span<const float> observation) {

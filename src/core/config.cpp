@@ -30,9 +30,14 @@ std::vector<ConfigKey> make_keys() {
        "number of sub-models k (1 for QHD and DDQN; TDQN/BDQN: k separate networks)",
        Range{1, 1024}},
       {"prior_scale", &Config::prior_scale,
-       "sigma, standard deviation of the fixed prior hypervectors; TDQN/BDQN: beta, the weight "
-       "of a fixed random prior network added to each Q (0 = no prior)",
+       "HDC: sigma, the size of the fixed priors, in the unit prior_unit names; TDQN/BDQN: beta, "
+       "the weight of a fixed random prior network added to each Q, already in Q units "
+       "(prior_unit does not apply); 0 = no prior",
        Range{0, kInf, false, true}},
+      {"prior_unit", &Config::prior_unit,
+       "HDC: what prior_scale measures: q = the spread of a sub-model's prior Q-value over "
+       "states, the same at every D; element = the sd of each prior hypervector element (the "
+       "paper's text, the default for now)"},
       {"mask_prob", &Config::mask_prob, "p, Bernoulli probability of the bootstrap mask",
        Range{0, 1, true, false}},
       {"model_init", &Config::model_init,

@@ -1,4 +1,4 @@
-hdrl_test(hdc_agent_test hdc_agent_test.cpp hdc_switches_test.cpp)
+hdrl_test(hdc_agent_test hdc_agent_test.cpp hdc_switches_test.cpp hdc_prior_unit_test.cpp)
 hdrl_test(lunar_lander_heuristic_test lunar_lander_heuristic_test.cpp)
 hdrl_test(random_policy_test random_policy_test.cpp)
 hdrl_test(agent_layering_test layering_test.cpp)
