@@ -18,6 +18,7 @@
 #include "hdrl/experiment/statistics.hpp"
 #include "hdrl/run/make_policy.hpp"
 #include "hdrl/run/moving_average.hpp"
+#include "hdrl/run/recorded_training.hpp"
 #include "hdrl/run/run_recorder.hpp"
 #include "hdrl/run/train_loop.hpp"
 #include "progress_line.hpp"
@@ -68,18 +69,17 @@ void run(const EvalArgs& args) {
       make_policy(args.policy, args.env, env.action_space().n, args.seed);
 
   RunRecorder recorder(args.out, args.overwrite);
-  MovingAverage average(kAverageWindow);
   std::vector<double> returns;
   ProgressLine progress;
-  const RunTotals totals = run_training(
-      env, *policy, {.episodes = args.episodes}, args.seed, [&](const EpisodeRecord& episode) {
-        recorder.record(episode);
-        average.add(episode.episode_return);
+  const TrainingOutcome outcome = train_and_record(
+      env, *policy, {.episodes = args.episodes}, args.seed, recorder,
+      [&](const EpisodeRecord& episode, double mean_return_last20) {
         returns.push_back(episode.episode_return);
         progress.show(fmt::format("{} {} | episode {} | return {:g} | avg{} {:.1f}", args.policy,
                                   args.env, episode.episode, episode.episode_return, kAverageWindow,
-                                  average.mean()));
+                                  mean_return_last20));
       });
+  const RunTotals& totals = outcome.totals;
   progress.finish();
 
   // The same spread as an experiment's over seeds: the sample standard deviation, undefined for
@@ -93,7 +93,7 @@ void run(const EvalArgs& args) {
       {"std_return", spread.sd ? nlohmann::json(*spread.sd) : nlohmann::json(nullptr)},
       {"min_return", min_return},
       {"max_return", max_return},
-      {"mean_return_last20", average.mean()},
+      {"mean_return_last20", *outcome.mean_return_last20},
       {"terminated", env.terminated},
       {"truncated", env.truncated},
   });
