@@ -38,6 +38,7 @@ struct ExperimentArgs {
   std::string name;
   bool quick = false;
   std::optional<int> seeds;
+  int first_seed = 0;
   std::optional<int> jobs;
   std::vector<std::string> algos;
   std::vector<std::string> envs;
@@ -161,20 +162,31 @@ void refuse_missing_dqn_agents(const ExperimentSpec& spec) {
       spec.name, fmt::join(named, ", ")));
 }
 
+// results/NAME, NAME-quick, and NAME-seeds-S for other seeds than the tuning ones, so that
+// held-out results never share an aggregate with the seeds they were tuned on.
+fs::path default_out(const ExperimentSpec& spec, bool quick) {
+  std::string name = spec.name;
+  if (quick) name += "-quick";
+  if (spec.first_seed != 0) name += fmt::format("-seeds-{}", spec.first_seed);
+  return fs::path("results") / name;
+}
+
 void run(const ExperimentArgs& args) {
   ExperimentSpec spec = load_experiment(args.experiments, args.name, args.quick);
   if (args.seeds) {
     if (*args.seeds < 1) throw Error(fmt::format("--seeds must be positive, got {}", *args.seeds));
     spec.seeds = *args.seeds;
   }
+  if (args.first_seed < 0) {
+    throw Error(fmt::format("--first-seed must be 0 or more, got {}", args.first_seed));
+  }
+  spec.first_seed = args.first_seed;
   keep_only(spec, args.algos, args.envs);
   refuse_missing_dqn_agents(spec);
   const int jobs = args.jobs.value_or(
       spec.jobs.value_or(std::max(1, static_cast<int>(std::thread::hardware_concurrency()))));
   if (jobs < 1) throw Error(fmt::format("--jobs must be positive, got {}", jobs));
-  const fs::path out = !args.out.empty() ? fs::path(args.out)
-                                         : fs::path("results") /
-                                               (args.quick ? spec.name + "-quick" : spec.name);
+  const fs::path out = !args.out.empty() ? fs::path(args.out) : default_out(spec, args.quick);
 
   const std::vector<Trial> trials = spec.trials();
   const std::vector<Trial> pending = pending_trials(trials, out);
@@ -217,14 +229,19 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("name", args->name, "Experiment (a file NAME.toml in --experiments)")
       ->required();
   cmd->add_flag("--quick", args->quick, "A few seconds' size of the experiment (its [quick] table)");
-  cmd->add_option("--seeds", args->seeds, "Seeds 0..N-1 per configuration (default: the file's)");
+  cmd->add_option("--seeds", args->seeds,
+                  "Seeds per configuration, from --first-seed on (default: the file's)");
+  cmd->add_option("--first-seed", args->first_seed,
+                  "The first seed: 0 (the default) for the tuning seeds, 100 for the held-out "
+                  "seeds that no default is tuned on");
   cmd->add_option("--jobs", args->jobs, "Trials at a time (default: the file's, else all cores)");
   cmd->add_option("--algos", args->algos, "Only these of its algorithms (comma-separated)")
       ->delimiter(',');
   cmd->add_option("--envs", args->envs, "Only these of its environments (comma-separated)")
       ->delimiter(',');
-  cmd->add_option("--out", args->out, "Output directory (default: results/NAME, quick: "
-                                      "results/NAME-quick)");
+  cmd->add_option("--out", args->out,
+                  "Output directory (default: results/NAME, quick: results/NAME-quick; with "
+                  "--first-seed S: results/NAME-seeds-S)");
   cmd->add_option("--experiments", args->experiments, "Directory of experiment files")
       ->capture_default_str();
   cmd->add_flag("!--no-plot", args->plot, "Skip the matplotlib plots");

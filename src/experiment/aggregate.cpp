@@ -307,6 +307,7 @@ Aggregate aggregate(const ExperimentSpec& spec, const std::vector<TrialResult>& 
                       .description = spec.description,
                       .quick = quick,
                       .seeds = spec.seeds,
+                      .first_seed = spec.first_seed,
                       .episodes = spec.episodes,
                       .steps = spec.steps,
                       .solve = spec.solve,

@@ -112,6 +112,8 @@ nlohmann::json to_json(const Aggregate& aggregate) {
                          {"envs", aggregate.envs},
                          {"groups", nlohmann::json::array()},
                          {"left_out", nlohmann::json::array()}};
+  // Written only for other seeds than the tuning ones, as the aggregates before it were.
+  if (aggregate.first_seed != 0) json["first_seed"] = aggregate.first_seed;
   if (aggregate.episodes) json["episodes"] = *aggregate.episodes;
   if (aggregate.steps) json["steps"] = *aggregate.steps;
   if (aggregate.solve) {
@@ -134,6 +136,7 @@ Aggregate aggregate_from_json(const nlohmann::json& json) {
         .description = json.at("description").get<std::string>(),
         .quick = json.at("quick").get<bool>(),
         .seeds = json.at("seeds").get<int>(),
+        .first_seed = json.value("first_seed", 0),
         .episodes = optional_of<long long>(json.value("episodes", nlohmann::json())),
         .steps = optional_of<long long>(json.value("steps", nlohmann::json())),
         .solve = std::nullopt,

@@ -205,13 +205,15 @@ std::vector<Trial> ExperimentSpec::trials() const {
           std::find(variant.algos.begin(), variant.algos.end(), algo) == variant.algos.end()) {
         continue;
       }
+      std::vector<std::string> trial_sets = sets;
+      trial_sets.insert(trial_sets.end(), variant.sets.begin(), variant.sets.end());
       for (const auto& env : envs) {
-        for (int seed = 0; seed < seeds; ++seed) {
+        for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
           all.push_back({.variant = variant.name,
                          .algo = algo,
                          .env = env,
                          .seed = static_cast<std::uint64_t>(seed),
-                         .sets = variant.sets,
+                         .sets = trial_sets,
                          .episodes = episodes,
                          .steps = steps,
                          .solve = solve});
@@ -237,11 +239,12 @@ ExperimentSpec load_experiment(const fs::path& directory, const std::string& nam
                             e.source().begin.line, e.description()));
   }
   const TableReader reader(table, path.string());
-  reader.allow_only({"description", "algos", "envs", "episodes", "steps", "seeds", "jobs",
-                     "solve", "variants", "baseline", "variable", "plots", "quick"});
+  reader.allow_only({"description", "set", "algos", "envs", "episodes", "steps", "seeds",
+                     "jobs", "solve", "variants", "baseline", "variable", "plots", "quick"});
   ExperimentSpec spec;
   spec.name = name;
   spec.description = reader.text("description").value_or("");
+  spec.sets = reader.texts("set").value_or(std::vector<std::string>{});
   read_size(reader, spec);
   if (auto jobs = reader.positive("jobs")) spec.jobs = static_cast<int>(*jobs);
   if (const toml::table* solve = reader.table("solve")) {

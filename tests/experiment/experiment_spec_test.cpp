@@ -81,6 +81,26 @@ TEST(Trial, PassesItsVariantsOverridesToTrain) {
                                       "--seed", "1", "--episodes", "200", "--set", "dim=1000"}));
 }
 
+TEST(Trials, RunTheSeedsFromTheFirstSeedOn) {
+  ExperimentSpec spec = load_experiment(kExperiments, "fig8a", false);
+  spec.first_seed = 100;
+  std::set<std::uint64_t> seeds;
+  for (const Trial& trial : spec.trials()) seeds.insert(trial.seed);
+  EXPECT_EQ(seeds, (std::set<std::uint64_t>{100, 101, 102, 103, 104}));
+}
+
+class ExperimentFile : public testing::ScratchDirectoryTest {};
+
+TEST_F(ExperimentFile, GivesEveryTrialItsSetBeforeItsVariantsSet) {
+  write_file("fixed.toml",
+             "set = [\"prior_unit=element\"]\nalgos = [\"bqhd\"]\nenvs = [\"Chain-10\"]\n"
+             "episodes = 5\nseeds = 1\n[[variants]]\nname = \"wide\"\n"
+             "set = [\"obs_scale=0.1\"]\n");
+  const std::vector<Trial> trials = load_experiment(dir_, "fixed", false).trials();
+  ASSERT_EQ(trials.size(), 1U);
+  EXPECT_EQ(trials[0].sets, (std::vector<std::string>{"prior_unit=element", "obs_scale=0.1"}));
+}
+
 TEST(KeepOnly, KeepsTheNamedAlgorithmsAndEnvironmentsInTheExperimentsOrder) {
   ExperimentSpec spec = load_experiment(kExperiments, "chain", false);
   keep_only(spec, {"bqhd", "qhd"}, {"Chain-30", "Chain-10"});
@@ -147,6 +167,11 @@ TEST_F(BadExperimentFile, RejectsAVariantWhoseOverrideIsOutOfRange) {
   EXPECT_THAT(error_of(std::string(kValid) +
                        "[[variants]]\nname = \"p=2\"\nset = [\"mask_prob=2\"]\n"),
               ::testing::AllOf(HasSubstr("variant 'p=2'"), HasSubstr("mask_prob")));
+}
+
+TEST_F(BadExperimentFile, RejectsAnExperimentWideOverrideOfAnUnknownKey) {
+  EXPECT_THAT(error_of(std::string("set = [\"no_such_key=1\"]\n") + kValid),
+              HasSubstr("no_such_key"));
 }
 
 TEST_F(BadExperimentFile, RejectsAVariantNameThatIsNotAPlainDirectoryName) {

@@ -70,6 +70,13 @@ TEST_F(TwoSittingsMerged, RefuseAnAggregateOfOtherSizes) {
               HasSubstr("its solve is {\"count\":5,\"return\":1.0}"));
 }
 
+TEST_F(TwoSittingsMerged, RefuseTheHeldOutSeedsResultsBesideTheTuningSeeds) {
+  Aggregate held_out = aggregate_of("bqhd");
+  held_out.first_seed = 100;
+  EXPECT_THAT(refusal(aggregate_of("qhd"), held_out),
+              HasSubstr("earlier.json: its first_seed is 100, this run's is null"));
+}
+
 TEST_F(TwoSittingsMerged, RefuseAnExperimentWhosePlotsNeedTheLearningCurves) {
   spec_.plots.push_back("return_vs_episode");
   EXPECT_THAT(refusal(aggregate_of("qhd"), aggregate_of("bqhd")),

@@ -14,11 +14,13 @@ namespace hdrl::testing {
 inline ExperimentSpec small_chain_experiment() {
   return {.name = "chain",
           .description = "Two algorithms on a short chain",
+          .sets = {},
           .algos = {"qhd", "bqhd"},
           .envs = {"Chain-10"},
           .episodes = 3,
           .steps = std::nullopt,
           .seeds = 2,
+          .first_seed = 0,
           .jobs = std::nullopt,
           .solve = SolveRule{.min_return = 1.0, .count = 2},
           .variants = {Variant{.name = "default"}},

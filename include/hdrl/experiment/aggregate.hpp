@@ -69,6 +69,7 @@ struct Aggregate {
   std::string description;
   bool quick = false;
   int seeds = 0;
+  int first_seed = 0;  // absent, so 0, in the aggregates of hdrl before --first-seed
   std::optional<long long> episodes;
   std::optional<long long> steps;
   std::optional<SolveRule> solve;

@@ -41,11 +41,15 @@ struct Trial {
 struct ExperimentSpec {
   std::string name;
   std::string description;
+  // Config overrides of every trial, before its variant's: what the experiment holds fixed.
+  std::vector<std::string> sets;
   std::vector<std::string> algos;
   std::vector<std::string> envs;
   std::optional<long long> episodes;
   std::optional<long long> steps;
   int seeds = 5;
+  // Seeds first_seed .. first_seed + seeds - 1: 0 tunes, 100 gives the held-out seeds.
+  int first_seed = 0;
   std::optional<int> jobs;  // the experiment's own default parallelism (timing runs)
   std::optional<SolveRule> solve;
   std::vector<Variant> variants;  // never empty: a spec without variants gets "default"
