@@ -27,6 +27,7 @@ struct CommonConfig {
   double learning_rate = 0.05;
   double gamma = 0.99;
   int batch_size = 32;
+  int learning_starts = 0;
   int train_every = 1;
   int target_sync = 100;
   SyncUnit target_sync_unit = SyncUnit::steps;
@@ -43,7 +44,7 @@ struct CommonConfig {
 struct HdcConfig {
   int dim = 2000;
   ModelInit model_init = ModelInit::normal;
-  PriorUnit prior_unit = PriorUnit::element;  // element keeps the committed results
+  PriorUnit prior_unit = PriorUnit::q;
   bool bias_phase = true;
   std::vector<double> obs_scale;  // empty: observations are encoded as they are
   bool pre_encode = false;

@@ -36,8 +36,8 @@ std::vector<ConfigKey> make_keys() {
        Range{0, kInf, false, true}},
       {"prior_unit", &Config::prior_unit,
        "HDC: what prior_scale measures: q = the spread of a sub-model's prior Q-value over "
-       "states, the same at every D; element = the sd of each prior hypervector element (the "
-       "paper's text, the default for now)"},
+       "states, the same at every D (the default); element = the sd of each prior hypervector "
+       "element (the paper's text read literally), a spread of prior_scale / sqrt(2D)"},
       {"mask_prob", &Config::mask_prob, "p, Bernoulli probability of the bootstrap mask",
        Range{0, 1, true, false}},
       {"model_init", &Config::model_init,
@@ -52,6 +52,10 @@ std::vector<ConfigKey> make_keys() {
        Range{0, kInf, true, true}},
       {"gamma", &Config::gamma, "discount", Range{0, 1}},
       {"batch_size", &Config::batch_size, "transitions per training update", Range{1, 1 << 16}},
+      {"learning_starts", &Config::learning_starts,
+       "environment steps before the first training update (the updates wait for a full "
+       "minibatch as well); 0 = from the first full minibatch",
+       Range{0, 1 << 30}},
       {"train_every", &Config::train_every, "environment steps between training updates",
        Range{1, 1 << 20}},
       {"target_sync", &Config::target_sync, "period of the delayed-model (target) copy",

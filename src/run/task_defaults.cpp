@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iterator>
 #include <map>
+#include <string>
 
 namespace hdrl {
 namespace {
@@ -19,6 +20,10 @@ const TaskDefault kCartPoleScale{
     kEncoderAlgorithms};
 // With Eq. 5's 1/D a prior N(0, sigma^2) spreads each Q-value by sigma / sqrt(2D): 0.08 for the
 // paper's sigma = 5 at D = 2000, too little to keep the sub-models apart on CartPole.
+const TaskDefault kCartPolePriorUnit{
+    "prior_unit=element",
+    "the prior below was tuned per element, before prior_unit = q was the default",
+    std::vector<std::string_view>{"tqhd", "bqhd"}};
 const TaskDefault kCartPolePrior{
     "prior_scale=150",
     "prior spread ~2.4 in Q units: BQHD 1999 on CartPole-long over 5 seeds, against 1511 with "
@@ -32,8 +37,8 @@ const TaskDefault kAcrobotScale{
 
 const std::map<std::string_view, std::vector<TaskDefault>>& table() {
   static const std::map<std::string_view, std::vector<TaskDefault>> defaults{
-      {"CartPole-v1", {kCartPoleScale, kCartPolePrior}},
-      {"CartPole-long", {kCartPoleScale, kCartPolePrior}},
+      {"CartPole-v1", {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior}},
+      {"CartPole-long", {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior}},
       {"Acrobot-v1", {kAcrobotScale}},
       {"Acrobot-sparse", {kAcrobotScale}},
   };
@@ -50,9 +55,19 @@ bool TaskDefault::applies_to(const Algorithm& algorithm) const {
   return std::ranges::find(names, algorithm.name) != names.end();
 }
 
+// "Chain-20" -> "Chain-N": a sized family's entry holds for every size.
+std::string family_key(std::string_view env_name) {
+  const auto dash = env_name.rfind('-');
+  if (dash == std::string_view::npos || dash + 1 == env_name.size()) return {};
+  const std::string_view size = env_name.substr(dash + 1);
+  if (!std::ranges::all_of(size, [](char c) { return c >= '0' && c <= '9'; })) return {};
+  return std::string(env_name.substr(0, dash + 1)) + "N";
+}
+
 const std::vector<TaskDefault>& task_defaults(std::string_view env_name) {
   static const std::vector<TaskDefault> none;
-  const auto found = table().find(env_name);
+  auto found = table().find(env_name);
+  if (found == table().end()) found = table().find(family_key(env_name));
   return found == table().end() ? none : found->second;
 }
 

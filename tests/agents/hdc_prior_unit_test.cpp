@@ -74,9 +74,9 @@ TEST(PriorUnit, ElementDrawsThePriorAsEachElementsStandardDeviationLikeTheEnsemb
   EXPECT_EQ(agent.encoder().theta(), encoder.theta());
 }
 
-TEST(PriorUnit, ElementIsTheDefault) {
+TEST(PriorUnit, QIsTheDefault) {
   Config keyed = preset_for("bqhd");
-  set_key(keyed, "prior_unit", "element");
+  set_key(keyed, "prior_unit", "q");
   EXPECT_EQ(keyed, preset_for("bqhd"));
 }
 
