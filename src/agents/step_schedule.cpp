@@ -24,7 +24,8 @@ double StepSchedule::epsilon() const {
 StepDue StepSchedule::count_step(int replay_size) {
   ++state_.steps;
   return {
-      .train = replay_size >= config_.batch_size && state_.steps % config_.train_every == 0,
+      .train = replay_size >= config_.batch_size && state_.steps > config_.learning_starts &&
+               state_.steps % config_.train_every == 0,
       .sync_target =
           config_.target_sync_unit == SyncUnit::steps && state_.steps % config_.target_sync == 0,
   };

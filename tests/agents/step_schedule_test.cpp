@@ -33,6 +33,14 @@ TEST(StepSchedule, TrainsEveryTrainEveryStepsOnceTheBufferHoldsAMinibatch) {
             (std::vector<long long>{6, 9, 12}));
 }
 
+TEST(StepSchedule, WaitsForLearningStartsStepsBeforeTheFirstUpdate) {
+  CommonConfig config = schedule_config();
+  config.learning_starts = 7;
+  StepSchedule schedule(config);
+  EXPECT_EQ(due_steps(schedule, 15, [](StepDue due) { return due.train; }),
+            (std::vector<long long>{9, 12, 15}));
+}
+
 TEST(StepSchedule, CopiesTheTargetEveryTargetSyncSteps) {
   StepSchedule schedule(schedule_config());
   EXPECT_EQ(due_steps(schedule, 12, [](StepDue due) { return due.sync_target; }),
