@@ -35,12 +35,40 @@ const TaskDefault kAcrobotScale{
     "never with the raw observations; ours scores 95 +- 11 (docs/REPRODUCTION.md, table2)",
     kEncoderAlgorithms};
 
+// Chain's thermometer observation: at unit scale neighbouring states are only exp(-1/2) alike,
+// so nothing learnt or assumed in one state carries to the next. One scale for every length.
+const TaskDefault kChainScale{
+    "obs_scale=0.05",
+    "states d apart are exp(-d / 800) alike, so a prior leans the same way along the whole chain "
+    "and what is learnt carries along it; 0.1 solved Chain-100 in none of three probes "
+    "(docs/REPRODUCTION.md, tuning log)",
+    kEncoderAlgorithms};
+const TaskDefault kChainStep{
+    "learning_rate=0.02",
+    "with a kernel this wide a minibatch's 32 states are nearly one, and its summed increments "
+    "move Q by about 32 x the rate times the error: 0.05 overshoots (docs/REPRODUCTION.md, "
+    "tuning log)",
+    kEncoderAlgorithms};
+const TaskDefault kChainWarmUp{
+    "learning_starts=700",
+    "updates from the first minibatch cancelled the priors' optimism along the whole chain "
+    "before a right-leaning sub-model had acted: seed 3 solved no length from 50 on without it "
+    "(docs/REPRODUCTION.md, tuning log)",
+    kEncoderAlgorithms};
+const TaskDefault kChainPrior{
+    "prior_scale=0.5",
+    "a spread of 0.5 in Q units solved 5 of 5 tuning seeds at N = 10, 20, 50 and 100, by episode "
+    "72, 62, 71 and 185 on average; with 1 (warm-up 1000) Chain-50 and 100 took 97 and 362, "
+    "with 0.5 77 and 173 (docs/REPRODUCTION.md, tuning log)",
+    std::vector<std::string_view>{"tqhd", "bqhd"}};
+
 const std::map<std::string_view, std::vector<TaskDefault>>& table() {
   static const std::map<std::string_view, std::vector<TaskDefault>> defaults{
       {"CartPole-v1", {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior}},
       {"CartPole-long", {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior}},
       {"Acrobot-v1", {kAcrobotScale}},
       {"Acrobot-sparse", {kAcrobotScale}},
+      {"Chain-N", {kChainScale, kChainStep, kChainWarmUp, kChainPrior}},
   };
   return defaults;
 }

@@ -88,9 +88,14 @@ TEST_F(TrainCommand, NamesTheTaskDefaultsItStartsFromAndWhy) {
   EXPECT_THAT(qhd.output, HasSubstr("obs_scale=2,2,20,3"));
   EXPECT_THAT(qhd.output, Not(HasSubstr("prior_scale=")));
 
-  const auto chain = run_hdrl("train --algo bqhd --env Chain-10 --episodes 1 --out " + out("chain"));
+  const auto chain = run_hdrl("train --algo bqhd --env Chain-30 --episodes 1 --out " + out("chain"));
   ASSERT_EQ(chain.exit_code, 0) << chain.output;
-  EXPECT_THAT(chain.output, Not(HasSubstr("defaults for")));
+  EXPECT_THAT(chain.output, HasSubstr("Chain-30 defaults for bqhd"));
+  EXPECT_THAT(chain.output, HasSubstr("learning_starts=700: "));
+
+  const auto sea = run_hdrl("train --algo bqhd --env DeepSea-5 --episodes 1 --out " + out("sea"));
+  ASSERT_EQ(sea.exit_code, 0) << sea.output;
+  EXPECT_THAT(sea.output, Not(HasSubstr("defaults for")));
 }
 
 TEST_F(TrainCommand, TakesConfigFileAndSetsInThatOrder) {

@@ -21,15 +21,31 @@ TEST(TaskDefaults, GiveThePriorOnlyToTheEnsembles) {
   EXPECT_EQ(qhd.obs_scale, (std::vector<double>{2, 2, 20, 3}));
 }
 
+TEST(TaskDefaults, HoldForEveryLengthOfTheChain) {
+  for (const char* env : {"Chain-10", "Chain-37", "Chain-100"}) {
+    Config config = preset_for("bqhd");
+    apply_task_defaults(config, env, "bqhd");
+    EXPECT_EQ(config.obs_scale, (std::vector<double>{0.05})) << env;
+    EXPECT_EQ(config.learning_starts, 700) << env;
+    EXPECT_EQ(config.prior_scale, 0.5) << env;
+  }
+  Config qhd = preset_for("qhd");
+  apply_task_defaults(qhd, "Chain-20", "qhd");
+  EXPECT_EQ(qhd.obs_scale, (std::vector<double>{0.05}));
+  EXPECT_EQ(qhd.prior_scale, 0.0);
+}
+
 TEST(TaskDefaults, LeaveATaskWithoutDefaultsAlone) {
-  Config config = preset_for("bqhd");
-  apply_task_defaults(config, "Chain-10", "bqhd");
-  EXPECT_EQ(config, preset_for("bqhd"));
-  EXPECT_TRUE(task_defaults("Chain-10").empty());
+  for (const char* env : {"MountainCar-v0", "DeepSea-10", "Chain-", "Chain-1x"}) {
+    Config config = preset_for("bqhd");
+    apply_task_defaults(config, env, "bqhd");
+    EXPECT_EQ(config, preset_for("bqhd")) << env;
+    EXPECT_TRUE(task_defaults(env).empty()) << env;
+  }
 }
 
 TEST(TaskDefaults, ExplainEveryEntry) {
-  for (const char* env : {"CartPole-v1", "CartPole-long", "Acrobot-v1", "Acrobot-sparse"}) {
+  for (const char* env : {"CartPole-v1", "CartPole-long", "Acrobot-v1", "Acrobot-sparse", "Chain-10"}) {
     for (const auto& entry : task_defaults(env)) EXPECT_FALSE(entry.why.empty()) << env;
   }
 }
