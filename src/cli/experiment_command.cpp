@@ -47,6 +47,7 @@ struct ExperimentArgs {
   bool plot = true;
   bool finished_only = false;
   std::vector<std::string> merge;
+  std::vector<std::string> merge_algos;
 };
 
 std::string label(const Trial& trial) {
@@ -208,7 +209,8 @@ void run(const ExperimentArgs& args) {
   Aggregate combined = aggregate(spec, results, args.quick);
   for (const std::string& earlier : args.merge) {
     const std::size_t before = combined.groups.size();
-    combined = merge_aggregates(spec, std::move(combined), read_aggregate(earlier), earlier);
+    combined = merge_aggregates(spec, std::move(combined),
+                                only_algorithms(read_aggregate(earlier), args.merge_algos), earlier);
     std::cout << fmt::format("merged {} configurations' results from {}\n",
                              combined.groups.size() - before, earlier);
   }
@@ -253,6 +255,11 @@ void add_experiment_command(CLI::App& app) {
                   "(another sitting's) for the configurations DIR has no results of; where both "
                   "have one, their per-seed results must agree")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--merge-algos", args->merge_algos,
+                  "Take only these algorithms' groups from the --merge files (comma-separated): "
+                  "the others' settings have changed since")
+      ->delimiter(',')
+      ->needs("--merge");
   cmd->footer(
       "Trials run as separate `hdrl train` processes under DIR/trials/. A rerun skips the "
       "finished ones and starts the unfinished ones over, so an interrupted experiment loses "

@@ -69,6 +69,14 @@ void require_agreement(const GroupSummary& newer, const GroupSummary& earlier,
 
 }  // namespace
 
+Aggregate only_algorithms(Aggregate aggregate, const std::vector<std::string>& algos) {
+  if (algos.empty()) return aggregate;
+  std::erase_if(aggregate.groups, [&](const GroupSummary& group) {
+    return std::find(algos.begin(), algos.end(), group.algo) == algos.end();
+  });
+  return aggregate;
+}
+
 Aggregate merge_aggregates(const ExperimentSpec& spec, Aggregate newer, const Aggregate& earlier,
                            const std::string& source) {
   for (const char* curve_plot : {"return_vs_episode", "return_vs_time"}) {

@@ -70,6 +70,16 @@ TEST_F(TwoSittingsMerged, RefuseAnAggregateOfOtherSizes) {
               HasSubstr("its solve is {\"count\":5,\"return\":1.0}"));
 }
 
+TEST_F(TwoSittingsMerged, TakeOnlyTheNamedAlgorithmsFromTheEarlierSitting) {
+  const Aggregate merged = merge_aggregates(
+      spec_, aggregate_of("qhd"), only_algorithms(aggregate_of("bqhd"), {"qhd"}), "earlier.json");
+  ASSERT_EQ(merged.groups.size(), 1U);
+  EXPECT_EQ(merged.groups[0].algo, "qhd");
+  ASSERT_EQ(merged.left_out.size(), 1U);
+  EXPECT_EQ(merged.left_out[0].algo, "bqhd");
+  EXPECT_EQ(only_algorithms(aggregate_of("bqhd"), {}).groups.size(), 1U);
+}
+
 TEST_F(TwoSittingsMerged, RefuseTheHeldOutSeedsResultsBesideTheTuningSeeds) {
   Aggregate held_out = aggregate_of("bqhd");
   held_out.first_seed = 100;

@@ -22,4 +22,8 @@ namespace hdrl {
 Aggregate merge_aggregates(const ExperimentSpec& spec, Aggregate newer, const Aggregate& earlier,
                            const std::string& source);
 
+// The aggregate with only the groups of these algorithms: an earlier sitting's results that
+// still hold when the others' settings have changed since (an empty list keeps every group).
+Aggregate only_algorithms(Aggregate aggregate, const std::vector<std::string>& algos);
+
 }  // namespace hdrl
