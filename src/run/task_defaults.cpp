@@ -24,6 +24,15 @@ const TaskDefault kCartPolePriorUnit{
     "prior_unit=element",
     "the prior below was tuned per element, before prior_unit = q was the default",
     std::vector<std::string_view>{"tqhd", "bqhd"}};
+// Acrobot-sparse wants a small prior: per element, 5 is 0.08 in Q units.
+const TaskDefault kAcrobotPriorUnit{
+    "prior_unit=element",
+    "with the prior below, per element as table2 measured it, BQHD averaged 72 over episodes "
+    "81-100 of Acrobot-sparse; 1, 5, 20 and 100 in Q units gave 39, 26, 11 and 6 "
+    "(docs/REPRODUCTION.md, tuning log)",
+    std::vector<std::string_view>{"tqhd", "bqhd"}};
+const TaskDefault kAcrobotPrior{"prior_scale=5", "table2's prior, the paper's sigma per element",
+                                std::vector<std::string_view>{"tqhd", "bqhd"}};
 const TaskDefault kCartPolePrior{
     "prior_scale=150",
     "prior spread ~2.4 in Q units: BQHD 1999 on CartPole-long over 5 seeds, against 1511 with "
@@ -67,7 +76,7 @@ const std::map<std::string_view, std::vector<TaskDefault>>& table() {
       {"CartPole-v1", {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior}},
       {"CartPole-long", {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior}},
       {"Acrobot-v1", {kAcrobotScale}},
-      {"Acrobot-sparse", {kAcrobotScale}},
+      {"Acrobot-sparse", {kAcrobotScale, kAcrobotPriorUnit, kAcrobotPrior}},
       {"Chain-N", {kChainScale, kChainStep, kChainWarmUp, kChainPrior}},
   };
   return defaults;

@@ -21,6 +21,13 @@ TEST(TaskDefaults, GiveThePriorOnlyToTheEnsembles) {
   EXPECT_EQ(qhd.obs_scale, (std::vector<double>{2, 2, 20, 3}));
 }
 
+TEST(TaskDefaults, KeepAcrobotSparsesPriorSmall) {
+  Config config = preset_for("bqhd");
+  apply_task_defaults(config, "Acrobot-sparse", "bqhd");
+  EXPECT_EQ(config.prior_unit, PriorUnit::element);
+  EXPECT_EQ(config.prior_scale, 5.0);
+}
+
 TEST(TaskDefaults, HoldForEveryLengthOfTheChain) {
   for (const char* env : {"Chain-10", "Chain-37", "Chain-100"}) {
     Config config = preset_for("bqhd");
