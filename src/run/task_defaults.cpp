@@ -10,6 +10,8 @@ namespace {
 
 // obs_scale is the phasor encoder's setting: the DQNs see the observations as they are.
 constexpr AlgorithmFamily kEncoderAlgorithms = AlgorithmFamily::hdc;
+// The prior is the ensembles' alone.
+const std::vector<std::string_view> kEnsembles{"tqhd", "bqhd"};
 
 // The encoder's bandwidth: with Theta ~ N(0, 1) two encodings are about exp(-|s - s'|^2 / 2)
 // alike, so each observation is scaled until its typical range spans a few radians of phase.
@@ -22,27 +24,26 @@ const TaskDefault kCartPoleScale{
 // paper's sigma = 5 at D = 2000, too little to keep the sub-models apart on CartPole.
 const TaskDefault kCartPolePriorUnit{
     "prior_unit=element",
-    "the prior below was tuned per element, before prior_unit = q was the default",
-    std::vector<std::string_view>{"tqhd", "bqhd"}};
+    "the prior below was tuned per element, before prior_unit = q was the default", kEnsembles};
+const TaskDefault kCartPolePrior{
+    "prior_scale=150",
+    "prior spread ~2.4 in Q units: BQHD 1999 on CartPole-long over 5 seeds, against 1511 with "
+    "63 and 225 with 5 (docs/REPRODUCTION.md, tuning log)",
+    kEnsembles};
+const TaskDefault kAcrobotScale{
+    "obs_scale=1,1,1,1,0.3,0.15",
+    "the Python reference's BQHD reached Acrobot-sparse's goal in 83-98% of late episodes with it, "
+    "never with the raw observations; ours scores 95 +- 11 (docs/REPRODUCTION.md, table2)",
+    kEncoderAlgorithms};
 // Acrobot-sparse wants a small prior: per element, 5 is 0.08 in Q units.
 const TaskDefault kAcrobotPriorUnit{
     "prior_unit=element",
     "with the prior below, per element as table2 measured it, BQHD averaged 72 over episodes "
     "81-100 of Acrobot-sparse; 1, 5, 20 and 100 in Q units gave 39, 26, 11 and 6 "
     "(docs/REPRODUCTION.md, tuning log)",
-    std::vector<std::string_view>{"tqhd", "bqhd"}};
+    kEnsembles};
 const TaskDefault kAcrobotPrior{"prior_scale=5", "table2's prior, the paper's sigma per element",
-                                std::vector<std::string_view>{"tqhd", "bqhd"}};
-const TaskDefault kCartPolePrior{
-    "prior_scale=150",
-    "prior spread ~2.4 in Q units: BQHD 1999 on CartPole-long over 5 seeds, against 1511 with "
-    "63 and 225 with 5 (docs/REPRODUCTION.md, tuning log)",
-    std::vector<std::string_view>{"tqhd", "bqhd"}};
-const TaskDefault kAcrobotScale{
-    "obs_scale=1,1,1,1,0.3,0.15",
-    "the Python reference's BQHD reached Acrobot-sparse's goal in 83-98% of late episodes with it, "
-    "never with the raw observations; ours scores 95 +- 11 (docs/REPRODUCTION.md, table2)",
-    kEncoderAlgorithms};
+                                kEnsembles};
 
 // Chain's thermometer observation: at unit scale neighbouring states are only exp(-1/2) alike,
 // so nothing learnt or assumed in one state carries to the next. One scale for every length.
@@ -69,7 +70,7 @@ const TaskDefault kChainPrior{
     "a spread of 0.5 in Q units solved 5 of 5 tuning seeds at N = 10, 20, 50 and 100, by episode "
     "72, 62, 71 and 185 on average; with 1 (warm-up 1000) Chain-50 and 100 took 97 and 362, "
     "with 0.5 77 and 173 (docs/REPRODUCTION.md, tuning log)",
-    std::vector<std::string_view>{"tqhd", "bqhd"}};
+    kEnsembles};
 
 const std::map<std::string_view, std::vector<TaskDefault>>& table() {
   static const std::map<std::string_view, std::vector<TaskDefault>> defaults{
@@ -108,8 +109,7 @@ const std::vector<TaskDefault>& task_defaults(std::string_view env_name) {
   return found == table().end() ? none : found->second;
 }
 
-std::vector<TaskDefault> task_defaults_for(std::string_view env_name,
-                                           std::string_view algorithm) {
+std::vector<TaskDefault> task_defaults_for(std::string_view env_name, std::string_view algorithm) {
   const Algorithm& entry_for = find_algorithm(algorithm);
   std::vector<TaskDefault> applying;
   std::copy_if(task_defaults(env_name).begin(), task_defaults(env_name).end(),
