@@ -107,14 +107,24 @@ const std::vector<Family>& families() {
   return table;
 }
 
-int parse_size(const Family& family, const std::string& name) {
-  const std::string_view digits = std::string_view(name).substr(family.prefix.size());
+// N of a name that starts with the family's prefix; nullopt unless the rest is a whole number.
+std::optional<int> size_in(const Family& family, std::string_view name) {
+  const std::string_view digits = name.substr(family.prefix.size());
   int n = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
   if (digits.empty() || error != std::errc{} || end != digits.data() + digits.size()) {
+    return std::nullopt;
+  }
+  return n;
+}
+
+int parse_size(const Family& family, const std::string& name) {
+  const std::optional<int> size = size_in(family, name);
+  if (!size) {
     throw Error(fmt::format("'{}' is not {}N with N a whole number, such as {}20", name,
                             family.prefix, family.prefix));
   }
+  const int n = *size;
   if (n < family.min_n || n > family.max_n) {
     throw Error(fmt::format("{}: N, {}, is {} to {}, got {}", name, family.n_is, family.min_n,
                             family.max_n, n));
@@ -148,6 +158,15 @@ std::unique_ptr<Env> make_env(const std::string& name, const EnvOptions& options
   std::string known;
   for (const auto& info : registered_envs()) known += (known.empty() ? "" : ", ") + info.name;
   throw Error(fmt::format("unknown environment '{}' (known: {})", name, known));
+}
+
+std::string registered_name(std::string_view name) {
+  for (const auto& family : families()) {
+    if (name.starts_with(family.prefix) && size_in(family, name)) {
+      return std::string(family.prefix) + "N";
+    }
+  }
+  return std::string(name);
 }
 
 std::vector<EnvInfo> registered_envs() {

@@ -5,6 +5,8 @@
 #include <map>
 #include <string>
 
+#include "hdrl/envs/registry.hpp"
+
 namespace hdrl {
 namespace {
 
@@ -93,19 +95,10 @@ bool TaskDefault::applies_to(const Algorithm& algorithm) const {
   return std::ranges::find(names, algorithm.name) != names.end();
 }
 
-// "Chain-20" -> "Chain-N": a sized family's entry holds for every size.
-std::string family_key(std::string_view env_name) {
-  const auto dash = env_name.rfind('-');
-  if (dash == std::string_view::npos || dash + 1 == env_name.size()) return {};
-  const std::string_view size = env_name.substr(dash + 1);
-  if (!std::ranges::all_of(size, [](char c) { return c >= '0' && c <= '9'; })) return {};
-  return std::string(env_name.substr(0, dash + 1)) + "N";
-}
-
 const std::vector<TaskDefault>& task_defaults(std::string_view env_name) {
   static const std::vector<TaskDefault> none;
   auto found = table().find(env_name);
-  if (found == table().end()) found = table().find(family_key(env_name));
+  if (found == table().end()) found = table().find(registered_name(env_name));
   return found == table().end() ? none : found->second;
 }
 

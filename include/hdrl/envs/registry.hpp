@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hdrl/env.hpp"
@@ -32,5 +33,9 @@ std::unique_ptr<Env> make_env(const std::string& name, const EnvOptions& options
 // on N, so its observation_size is 0 and its time_limit nullopt; observation_size_in_n and the
 // description say how they follow from N.
 std::vector<EnvInfo> registered_envs();
+
+// The name that registered_envs() lists `name` under: a family member's family ("Chain-20" ->
+// "Chain-N"), anything else itself. Checks no more than the form of a family member's name.
+std::string registered_name(std::string_view name);
 
 }  // namespace hdrl
