@@ -27,8 +27,8 @@ void require_same_sizes(const Aggregate& newer, const Aggregate& earlier,
                         const std::string& source) {
   const nlohmann::json mine_json = to_json(newer);
   const nlohmann::json theirs_json = to_json(earlier);
-  for (const char* key : {"experiment", "quick", "seeds", "first_seed", "episodes", "steps",
-                          "solve"}) {
+  for (const char* key :
+       {"experiment", "quick", "seeds", "first_seed", "episodes", "steps", "solve"}) {
     const nlohmann::json mine = mine_json.value(key, nlohmann::json());
     const nlohmann::json theirs = theirs_json.value(key, nlohmann::json());
     if (mine != theirs) {

@@ -52,7 +52,8 @@ TEST(TaskDefaults, LeaveATaskWithoutDefaultsAlone) {
 }
 
 TEST(TaskDefaults, ExplainEveryEntry) {
-  for (const char* env : {"CartPole-v1", "CartPole-long", "Acrobot-v1", "Acrobot-sparse", "Chain-10"}) {
+  for (const char* env :
+       {"CartPole-v1", "CartPole-long", "Acrobot-v1", "Acrobot-sparse", "Chain-10"}) {
     for (const auto& entry : task_defaults(env)) EXPECT_FALSE(entry.why.empty()) << env;
   }
 }
