@@ -159,7 +159,8 @@ void check(const ExperimentSpec& spec, const std::string& file) {
     }
   }
   for (const auto& trial : spec.trials()) {
-    if (trial.seed != 0) continue;  // one check per configuration
+    // One check per configuration, whichever seeds it runs.
+    if (trial.seed != static_cast<std::uint64_t>(spec.first_seed)) continue;
     try {
       Config config = preset_for(trial.algo);
       for (const auto& assignment : trial.sets) apply_assignment(config, assignment);
