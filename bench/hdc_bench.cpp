@@ -54,6 +54,33 @@ BENCHMARK(BM_Encode)
     ->Args({6000, 1})
     ->Args({6000, 2 * kBatch});
 
+// DeepSea-50's observation, a one-hot of 2500 cells, against a dense observation of the same size.
+// Args: dim, rows, one-hot (1) or dense (0).
+void BM_EncodeDeepSea50(benchmark::State& state) {
+  constexpr int kCells = 50 * 50;
+  const auto dim = static_cast<int>(state.range(0));
+  const auto rows = static_cast<int>(state.range(1));
+  Pcg64 rng(0);
+  const PhasorEncoder encoder(kCells, dim, true, {}, rng);
+  RowMatrix states = RowMatrix::Constant(rows, kCells, 0.5F);
+  if (state.range(2) == 1) {
+    states.setZero();
+    for (int r = 0; r < rows; ++r) states(r, (97 * r) % kCells) = 1.0F;
+  }
+  RowMatrix features;
+  for (auto _ : state) {
+    encoder.encode(states, features);
+    benchmark::DoNotOptimize(features.data());
+  }
+  state.SetItemsProcessed(state.iterations() * rows);
+}
+BENCHMARK(BM_EncodeDeepSea50)
+    ->ArgNames({"dim", "rows", "one_hot"})
+    ->Args({2000, 1, 1})
+    ->Args({2000, 1, 0})
+    ->Args({2000, 2 * kBatch, 1})
+    ->Args({2000, 2 * kBatch, 0});
+
 // Args: dim, members.
 void BM_QValuesOfAMinibatch(benchmark::State& state) {
   const auto dim = static_cast<int>(state.range(0));

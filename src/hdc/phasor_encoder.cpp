@@ -42,11 +42,31 @@ void PhasorEncoder::encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix&
         fmt::format("encoder expects states of size {}, got {}", theta_.rows(), states.cols()));
   }
   const Eigen::Index d = theta_.cols();
-  phases_.noalias() = states * theta_;
+  if (has_one_nonzero_at_most_per_row(states)) {
+    scale_nonzero_rows(states);
+  } else {
+    phases_.noalias() = states * theta_;
+  }
   phases_.rowwise() += bias_;
   features.resize(states.rows(), 2 * d);
   features.leftCols(d) = phases_.array().cos();
   features.rightCols(d) = phases_.array().sin();
+}
+
+bool PhasorEncoder::has_one_nonzero_at_most_per_row(const Eigen::Ref<const RowMatrix>& states) {
+  return ((states.array() != 0.0F).rowwise().count() <= 1).all();
+}
+
+// With one nonzero v at j, every term of the product but v * Theta_j is an exact zero, so the
+// phases are v * Theta_j bit for bit whatever order the product sums in: a one-hot (DeepSea's
+// N * N cells) costs one row of Theta, not n of them. Wider patterns (Chain's thermometer) stay
+// on the blocked product, whose summation order a row-by-row sum would not reproduce.
+void PhasorEncoder::scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states) const {
+  phases_.setZero(states.rows(), theta_.cols());
+  for (Eigen::Index b = 0; b < states.rows(); ++b) {
+    Eigen::Index j = 0;
+    if (states.row(b).cwiseAbs().maxCoeff(&j) != 0.0F) phases_.row(b) = states(b, j) * theta_.row(j);
+  }
 }
 
 }  // namespace hdrl

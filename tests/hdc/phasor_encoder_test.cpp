@@ -111,6 +111,41 @@ TEST(PhasorEncoder, MakesNearbyStatesSimilar) {
   EXPECT_NEAR(features.row(0).dot(features.row(1)) / 4000.0, std::exp(-0.045), 0.03);
 }
 
+// A batch of one-hots takes the encoder's row-gathering path; one dense row added to it sends the
+// whole batch through the matrix product. The one-hots' features must not tell the two apart.
+TEST(PhasorEncoder, EncodesOneHotsBitForBitAsTheMatrixProductDoes) {
+  Pcg64 rng(5);
+  const std::vector<double> scale{0.05};
+  const PhasorEncoder encoder(100, 300, true, scale, rng);
+  for (const int rows : {1, 64}) {
+    RowMatrix one_hots = RowMatrix::Zero(rows, 100);
+    for (int r = 0; r < rows; ++r) one_hots(r, (7 * r) % 100) = r % 3 == 0 ? 1.0F : -2.5F;
+    RowMatrix with_a_dense_row(rows + 1, 100);
+    with_a_dense_row << one_hots, RowMatrix::Constant(1, 100, 0.3F);
+    RowMatrix gathered;
+    RowMatrix multiplied;
+    encoder.encode(one_hots, gathered);
+    encoder.encode(with_a_dense_row, multiplied);
+    EXPECT_EQ(gathered, multiplied.topRows(rows)) << rows << " rows";
+  }
+}
+
+TEST(PhasorEncoder, EncodesAOneHotAndAZeroStateAsTheExponentialOfTheirPhases) {
+  Pcg64 rng(9);
+  const PhasorEncoder encoder(40, 128, true, {}, rng);
+  RowMatrix states = RowMatrix::Zero(2, 40);
+  states(0, 31) = -1.25F;
+  RowMatrix features;
+  encoder.encode(states, features);
+  for (int d = 0; d < 128; ++d) {
+    const double phase = encoder.bias()(d) + -1.25 * encoder.theta()(31, d);
+    EXPECT_NEAR(features(0, d), std::cos(phase), 2e-5) << "d=" << d;
+    EXPECT_NEAR(features(0, 128 + d), std::sin(phase), 2e-5) << "d=" << d;
+    EXPECT_NEAR(features(1, d), std::cos(encoder.bias()(d)), 2e-5) << "d=" << d;
+    EXPECT_NEAR(features(1, 128 + d), std::sin(encoder.bias()(d)), 2e-5) << "d=" << d;
+  }
+}
+
 TEST(PhasorEncoder, RejectsAnObsScaleOfTheWrongLengthNamingBothLengths) {
   Pcg64 rng(1);
   const std::vector<double> scale{1.0, 2.0};

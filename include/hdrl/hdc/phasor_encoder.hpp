@@ -23,13 +23,17 @@ class PhasorEncoder {
   int input_size() const { return static_cast<int>(theta_.rows()); }
   int dim() const { return static_cast<int>(theta_.cols()); }
 
-  // states: B x n. features: resized to B x 2D, row b = [cos(phi_b) | sin(phi_b)].
+  // states: B x n. features: resized to B x 2D, row b = [cos(phi_b) | sin(phi_b)]. A batch of
+  // one-hots (or zeros) costs one row of Theta per state, not n, with the same result.
   void encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix& features) const;
 
   const RowMatrix& theta() const { return theta_; }  // n x D, obs_scale folded in
   const Eigen::RowVectorXf& bias() const { return bias_; }
 
  private:
+  static bool has_one_nonzero_at_most_per_row(const Eigen::Ref<const RowMatrix>& states);
+  void scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states) const;
+
   RowMatrix theta_;
   Eigen::RowVectorXf bias_;
   mutable RowMatrix phases_;  // scratch, kept to avoid an allocation per call
