@@ -74,6 +74,25 @@ const TaskDefault kChainPrior{
     "with 0.5 77 and 173 (docs/REPRODUCTION.md, tuning log)",
     kEnsembles};
 
+// DeepSea's one-hot observation has no geometry for a kernel to share: at unit scale any two cells
+// are exp(-1) alike, so what is learnt in one cell leaks into every other.
+const TaskDefault kDeepSeaScale{
+    "obs_scale=3",
+    "two cells' encodings are exp(-9) alike, nearly a table: with the step below BQHD solved "
+    "DeepSea-20 and 30 in 601 and 1246 episodes on average, against 1716 and 4445 at unit scale "
+    "with the step at 0.05 (docs/REPRODUCTION.md, tuning log)",
+    kEncoderAlgorithms};
+const TaskDefault kDeepSeaStep{
+    "learning_rate=0.5",
+    "a nearly tabular model takes a large step stably: 0.2, 0.5 and 1 solved DeepSea-30 in 1813, "
+    "1246 and 1247 episodes (docs/REPRODUCTION.md, tuning log)",
+    kEncoderAlgorithms};
+const TaskDefault kDeepSeaPrior{
+    "prior_scale=2",
+    "a spread of 2 in Q units, beside the treasure's 1: DeepSea-30 in 1121 episodes, against 1246 "
+    "with 5 (docs/REPRODUCTION.md, tuning log)",
+    kEnsembles};
+
 const std::map<std::string_view, std::vector<TaskDefault>>& table() {
   static const std::map<std::string_view, std::vector<TaskDefault>> defaults{
       {"CartPole-v1", {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior}},
@@ -81,6 +100,7 @@ const std::map<std::string_view, std::vector<TaskDefault>>& table() {
       {"Acrobot-v1", {kAcrobotScale}},
       {"Acrobot-sparse", {kAcrobotScale, kAcrobotPriorUnit, kAcrobotPrior}},
       {"Chain-N", {kChainScale, kChainStep, kChainWarmUp, kChainPrior}},
+      {"DeepSea-N", {kDeepSeaScale, kDeepSeaStep, kDeepSeaPrior}},
   };
   return defaults;
 }

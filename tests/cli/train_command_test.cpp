@@ -93,9 +93,10 @@ TEST_F(TrainCommand, NamesTheTaskDefaultsItStartsFromAndWhy) {
   EXPECT_THAT(chain.output, HasSubstr("Chain-30 defaults for bqhd"));
   EXPECT_THAT(chain.output, HasSubstr("learning_starts=700: "));
 
-  const auto sea = run_hdrl("train --algo bqhd --env DeepSea-5 --episodes 1 --out " + out("sea"));
-  ASSERT_EQ(sea.exit_code, 0) << sea.output;
-  EXPECT_THAT(sea.output, Not(HasSubstr("defaults for")));
+  const auto car = run_hdrl("train --algo bqhd --env MountainCar-v0 --episodes 1 --set dim=64 --out " +
+                            out("car"));
+  ASSERT_EQ(car.exit_code, 0) << car.output;
+  EXPECT_THAT(car.output, Not(HasSubstr("defaults for")));
 }
 
 TEST_F(TrainCommand, TakesConfigFileAndSetsInThatOrder) {

@@ -42,8 +42,22 @@ TEST(TaskDefaults, HoldForEveryLengthOfTheChain) {
   EXPECT_EQ(qhd.prior_scale, 0.0);
 }
 
+TEST(TaskDefaults, HoldForEverySizeOfTheDeepSea) {
+  for (const char* env : {"DeepSea-10", "DeepSea-50"}) {
+    Config config = preset_for("bqhd");
+    apply_task_defaults(config, env, "bqhd");
+    EXPECT_EQ(config.obs_scale, (std::vector<double>{3})) << env;
+    EXPECT_EQ(config.learning_rate, 0.5) << env;
+    EXPECT_EQ(config.prior_scale, 2.0) << env;
+  }
+  Config qhd = preset_for("qhd");
+  apply_task_defaults(qhd, "DeepSea-20", "qhd");
+  EXPECT_EQ(qhd.learning_rate, 0.5);
+  EXPECT_EQ(qhd.prior_scale, 0.0);
+}
+
 TEST(TaskDefaults, LeaveATaskWithoutDefaultsAlone) {
-  for (const char* env : {"MountainCar-v0", "DeepSea-10", "Chain-", "Chain-1x"}) {
+  for (const char* env : {"MountainCar-v0", "DeepSea-", "Chain-", "Chain-1x"}) {
     Config config = preset_for("bqhd");
     apply_task_defaults(config, env, "bqhd");
     EXPECT_EQ(config, preset_for("bqhd")) << env;
@@ -53,7 +67,7 @@ TEST(TaskDefaults, LeaveATaskWithoutDefaultsAlone) {
 
 TEST(TaskDefaults, ExplainEveryEntry) {
   for (const char* env :
-       {"CartPole-v1", "CartPole-long", "Acrobot-v1", "Acrobot-sparse", "Chain-10"}) {
+       {"CartPole-v1", "CartPole-long", "Acrobot-v1", "Acrobot-sparse", "Chain-10", "DeepSea-10"}) {
     for (const auto& entry : task_defaults(env)) EXPECT_FALSE(entry.why.empty()) << env;
   }
 }
