@@ -30,17 +30,21 @@ def solved_text(m):
 
 
 def print_by_length(experiment):
-    lengths = sorted({int(g["env"].split("-")[1]) for g in experiment["groups"]})
-    algos = list(dict.fromkeys(g["algo"] for g in experiment["groups"]))
-    cells = {(g["algo"], int(g["env"].split("-")[1])): g["metrics"] for g in experiment["groups"]}
+    groups = experiment["groups"]
+    lengths = sorted({int(g["env"].split("-")[1]) for g in groups})
+    # A tuning experiment has several variants of one algorithm: each gets its own row.
+    several_variants = len({g["variant"] for g in groups}) > 1
+    label = (lambda g: f"{g['variant']} {g['algo']}") if several_variants else (lambda g: g["algo"])
+    rows = list(dict.fromkeys(label(g) for g in groups))
+    cells = {(label(g), int(g["env"].split("-")[1])): g["metrics"] for g in groups}
     print("| algo | " + " | ".join(f"N = {n}" for n in lengths) + " |")
     print("| --- |" + " --- |" * len(lengths))
-    for algo in algos:
+    for name in rows:
         row = []
         for n in lengths:
-            m = cells.get((algo, n))
+            m = cells.get((name, n))
             row.append(f"{solved_text(m)}; {m['wall_seconds']['mean']:.0f} s" if m else "-")
-        print(f"| {algo} | " + " | ".join(row) + " |")
+        print(f"| {name} | " + " | ".join(row) + " |")
 
 
 def main():
