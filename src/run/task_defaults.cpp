@@ -92,6 +92,12 @@ const TaskDefault kDeepSeaPrior{
     "a spread of 2 in Q units, beside the treasure's 1: DeepSea-30 in 1121 episodes, against 1246 "
     "with 5 (docs/REPRODUCTION.md, tuning log)",
     kEnsembles};
+const TaskDefault kDeepSeaEnsembleSize{
+    "ensemble_size=20",
+    "bsuite's size: DeepSea-20 and 30 in 517 and 1069 episodes against 595 and 1121 with 10, "
+    "and the one tuning seed of DeepSea-40 that 10 sub-models never solved, in 2041 "
+    "(docs/REPRODUCTION.md, tuning log)",
+    kEnsembles};
 
 const std::map<std::string_view, std::vector<TaskDefault>>& table() {
   static const std::map<std::string_view, std::vector<TaskDefault>> defaults{
@@ -100,7 +106,7 @@ const std::map<std::string_view, std::vector<TaskDefault>>& table() {
       {"Acrobot-v1", {kAcrobotScale}},
       {"Acrobot-sparse", {kAcrobotScale, kAcrobotPriorUnit, kAcrobotPrior}},
       {"Chain-N", {kChainScale, kChainStep, kChainWarmUp, kChainPrior}},
-      {"DeepSea-N", {kDeepSeaScale, kDeepSeaStep, kDeepSeaPrior}},
+      {"DeepSea-N", {kDeepSeaScale, kDeepSeaStep, kDeepSeaPrior, kDeepSeaEnsembleSize}},
   };
   return defaults;
 }

@@ -49,11 +49,16 @@ TEST(TaskDefaults, HoldForEverySizeOfTheDeepSea) {
     EXPECT_EQ(config.obs_scale, (std::vector<double>{3})) << env;
     EXPECT_EQ(config.learning_rate, 0.5) << env;
     EXPECT_EQ(config.prior_scale, 2.0) << env;
+    EXPECT_EQ(config.ensemble_size, 20) << env;
   }
   Config qhd = preset_for("qhd");
   apply_task_defaults(qhd, "DeepSea-20", "qhd");
   EXPECT_EQ(qhd.learning_rate, 0.5);
   EXPECT_EQ(qhd.prior_scale, 0.0);
+  EXPECT_EQ(qhd.ensemble_size, 1);
+  Config bdqn = preset_for("bdqn");
+  apply_task_defaults(bdqn, "DeepSea-20", "bdqn");
+  EXPECT_EQ(bdqn, preset_for("bdqn"));
 }
 
 TEST(TaskDefaults, LeaveATaskWithoutDefaultsAlone) {
