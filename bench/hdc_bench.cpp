@@ -34,19 +34,22 @@ void set_flops(benchmark::State& state, double flops_per_iteration) {
       flops_per_iteration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+void time_encoding(benchmark::State& state, const PhasorEncoder& encoder, const RowMatrix& states) {
+  RowMatrix features;
+  for (auto _ : state) {
+    encoder.encode(states, features);
+    benchmark::DoNotOptimize(features.data());
+  }
+  state.SetItemsProcessed(state.iterations() * states.rows());
+}
+
 // Args: dim, rows encoded at once (1 to act, 2B to train).
 void BM_Encode(benchmark::State& state) {
   const auto dim = static_cast<int>(state.range(0));
   const auto rows = static_cast<int>(state.range(1));
   Pcg64 rng(0);
   const PhasorEncoder encoder(kObservationSize, dim, true, {}, rng);
-  const RowMatrix states = random_states(rows);
-  RowMatrix features;
-  for (auto _ : state) {
-    encoder.encode(states, features);
-    benchmark::DoNotOptimize(features.data());
-  }
-  state.SetItemsProcessed(state.iterations() * rows);
+  time_encoding(state, encoder, random_states(rows));
 }
 BENCHMARK(BM_Encode)
     ->Args({2000, 1})
@@ -67,12 +70,7 @@ void BM_EncodeDeepSea50(benchmark::State& state) {
     states.setZero();
     for (int r = 0; r < rows; ++r) states(r, (97 * r) % kCells) = 1.0F;
   }
-  RowMatrix features;
-  for (auto _ : state) {
-    encoder.encode(states, features);
-    benchmark::DoNotOptimize(features.data());
-  }
-  state.SetItemsProcessed(state.iterations() * rows);
+  time_encoding(state, encoder, states);
 }
 BENCHMARK(BM_EncodeDeepSea50)
     ->ArgNames({"dim", "rows", "one_hot"})
