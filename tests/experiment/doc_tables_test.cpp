@@ -93,6 +93,19 @@ TEST_F(DocTables, ExperimentTableByLengthHasAColumnPerChainLengthAndARowPerAlgor
   }
 }
 
+TEST_F(DocTables, ExperimentTableByLengthGivesEachVariantOfATuningExperimentItsOwnRow) {
+  run_experiment("tuning-deepsea");
+  const auto lines = table("experiment_table.py", "--by-length");
+  const nlohmann::json groups = aggregate()["groups"];
+  ASSERT_GT(groups.size(), 1U);
+  ASSERT_EQ(lines.size(), 2 + groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    EXPECT_EQ(cells_of(lines[2 + g])[0],
+              fmt::format("{} {}", groups[g]["variant"].get<std::string>(),
+                          groups[g]["algo"].get<std::string>()));
+  }
+}
+
 TEST_F(DocTables, EpisodeCountsCountEveryEpisodeOfEveryTrial) {
   run_experiment("chain --algos qhd --envs Chain-10");
   const auto lines = table("episode_counts.py", "--min-return 0");
