@@ -65,7 +65,8 @@ void PhasorEncoder::scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states
   phases_.setZero(states.rows(), theta_.cols());
   for (Eigen::Index b = 0; b < states.rows(); ++b) {
     Eigen::Index j = 0;
-    if (states.row(b).cwiseAbs().maxCoeff(&j) != 0.0F) phases_.row(b) = states(b, j) * theta_.row(j);
+    if (states.row(b).cwiseAbs().maxCoeff(&j) != 0.0F)
+      phases_.row(b) = states(b, j) * theta_.row(j);
   }
 }
 

@@ -93,8 +93,8 @@ TEST_F(TrainCommand, NamesTheTaskDefaultsItStartsFromAndWhy) {
   EXPECT_THAT(chain.output, HasSubstr("Chain-30 defaults for bqhd"));
   EXPECT_THAT(chain.output, HasSubstr("learning_starts=700: "));
 
-  const auto car = run_hdrl("train --algo bqhd --env MountainCar-v0 --episodes 1 --set dim=64 --out " +
-                            out("car"));
+  const auto car = run_hdrl(
+      "train --algo bqhd --env MountainCar-v0 --episodes 1 --set dim=64 --out " + out("car"));
   ASSERT_EQ(car.exit_code, 0) << car.output;
   EXPECT_THAT(car.output, Not(HasSubstr("defaults for")));
 }
