@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include "hdrl/error.hpp"
@@ -61,12 +62,14 @@ bool PhasorEncoder::has_one_nonzero_at_most_per_row(const Eigen::Ref<const RowMa
 // phases are v * Theta_j bit for bit whatever order the product sums in: a one-hot (DeepSea's
 // N * N cells) costs one row of Theta, not n of them. Wider patterns (Chain's thermometer) stay
 // on the blocked product, whose summation order a row-by-row sum would not reproduce.
+// "Nonzero" is `!= 0` here as in the count above, so a NaN is the row's nonzero entry and its
+// phases come out NaN, as the product's would.
 void PhasorEncoder::scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states) const {
   phases_.setZero(states.rows(), theta_.cols());
   for (Eigen::Index b = 0; b < states.rows(); ++b) {
-    Eigen::Index j = 0;
-    if (states.row(b).cwiseAbs().maxCoeff(&j) != 0.0F)
-      phases_.row(b) = states(b, j) * theta_.row(j);
+    const auto row = states.row(b);
+    const auto nonzero = std::find_if(row.begin(), row.end(), [](float v) { return v != 0.0F; });
+    if (nonzero != row.end()) phases_.row(b) = *nonzero * theta_.row(nonzero - row.begin());
   }
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "hdrl/error.hpp"
@@ -128,6 +129,16 @@ TEST(PhasorEncoder, EncodesOneHotsBitForBitAsTheMatrixProductDoes) {
     encoder.encode(with_a_dense_row, multiplied);
     EXPECT_EQ(gathered, multiplied.topRows(rows)) << rows << " rows";
   }
+}
+
+TEST(PhasorEncoder, CarriesANaNThroughAOneHotsPhasesAsTheMatrixProductDoes) {
+  Pcg64 rng(3);
+  const PhasorEncoder encoder(20, 64, true, {}, rng);
+  RowMatrix one_nan = RowMatrix::Zero(1, 20);
+  one_nan(0, 4) = std::numeric_limits<float>::quiet_NaN();
+  RowMatrix features;
+  encoder.encode(one_nan, features);
+  EXPECT_TRUE(features.array().isNaN().all());
 }
 
 TEST(PhasorEncoder, EncodesAOneHotAndAZeroStateAsTheExponentialOfTheirPhases) {
