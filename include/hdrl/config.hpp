@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <nlohmann/json_fwd.hpp>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -29,6 +30,7 @@ struct CommonConfig {
   int batch_size = 32;
   int learning_starts = 0;
   int train_every = 1;
+  int gradient_steps = 1;
   int target_sync = 100;
   SyncUnit target_sync_unit = SyncUnit::steps;
   int replay_capacity = 100000;
@@ -59,6 +61,7 @@ struct HdcConfig {
 struct DqnConfig {
   std::vector<int> hidden_sizes{128, 256};  // hidden layers (docs/method.md §6)
   int threads = 1;                          // LibTorch's threads
+  double max_grad_norm = 0;                 // 0: gradients are not clipped
 
   bool operator==(const DqnConfig&) const = default;
 };
@@ -97,9 +100,19 @@ const std::vector<ConfigKey>& config_keys();
 void set_key(Config& config, std::string_view key, std::string_view value);
 // "key=value", as given to --set.
 void apply_assignment(Config& config, std::string_view assignment);
-// Every key of a TOML file; an unknown key, a wrong type or malformed TOML is an error.
-void apply_toml_file(Config& config, const std::filesystem::path& path);
-void apply_toml_text(Config& config, std::string_view text, std::string_view source_name);
+// Which tables of a TOML file apply: a table holds keys for one algorithm alone (a zoo file keeps
+// DDQN's epsilon-greedy schedule in [ddqn], so that BDQN, which acts greedily, shares the rest).
+// The table named `selected` applies after the top-level keys; the others are checked and
+// skipped. A table whose name is not among `known` is an error.
+struct TomlTables {
+  std::string_view selected;
+  std::span<const std::string_view> known;
+};
+
+// Every key of a TOML file; an unknown key or table, a wrong type or malformed TOML is an error.
+void apply_toml_file(Config& config, const std::filesystem::path& path, const TomlTables& tables = {});
+void apply_toml_text(Config& config, std::string_view text, std::string_view source_name,
+                     const TomlTables& tables = {});
 
 // Throws hdrl::Error naming the first key whose value is out of its range (a choice is checked
 // as it is read).

@@ -46,8 +46,10 @@ void OffPolicyAgent::observe(const Transition& transition) {
   on_stored(slot, transition);
   const StepDue due = schedule_.count_step(replay_.size());
   if (due.train) {
-    learn();
-    schedule_.count_update();
+    for (int step = 0; step < common_.gradient_steps; ++step) {
+      learn();
+      schedule_.count_update();
+    }
   }
   if (due.sync_target) sync_target();
 }

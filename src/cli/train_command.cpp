@@ -42,7 +42,9 @@ struct TrainArgs {
 Config build_config(const TrainArgs& args) {
   Config config = preset_for(args.algo);
   apply_task_defaults(config, args.env, args.algo);
-  if (!args.config_file.empty()) apply_toml_file(config, args.config_file);
+  if (!args.config_file.empty()) {
+    apply_toml_file(config, args.config_file, {.selected = args.algo, .known = all_algorithms()});
+  }
   for (const auto& assignment : args.sets) apply_assignment(config, assignment);
   validate(config);
   return config;
@@ -130,7 +132,9 @@ void add_train_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", args->out, "Output directory for episodes.csv and summary.json")
       ->required();
-  cmd->add_option("--config", args->config_file, "TOML file of config keys");
+  cmd->add_option("--config", args->config_file,
+                  "TOML file of config keys; a table [ALGO] holds keys for that algorithm alone "
+                  "(configs/zoo/)");
   cmd->add_option("--set", args->sets, "Override one config key: key=value (repeatable)");
   cmd->add_option("--env-opt", args->env_opts, "Environment option: key=value (repeatable)");
   auto* solve_return = cmd->add_option(

@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -58,6 +59,10 @@ std::vector<ConfigKey> make_keys() {
        Range{0, 1 << 30}},
       {"train_every", &Config::train_every, "environment steps between training updates",
        Range{1, 1 << 20}},
+      {"gradient_steps", &Config::gradient_steps,
+       "training updates made each time one is due (every train_every steps), each on a minibatch "
+       "of its own",
+       Range{1, 1 << 16}},
       {"target_sync", &Config::target_sync, "period of the delayed-model (target) copy",
        Range{1, 1 << 30}},
       {"target_sync_unit", &Config::target_sync_unit, "unit of target_sync"},
@@ -75,6 +80,11 @@ std::vector<ConfigKey> make_keys() {
        std::monostate{}},
       {"hidden_sizes", &Config::hidden_sizes,
        "DQNs: widths of the hidden ReLU layers of each network, input to output", std::monostate{}},
+      {"max_grad_norm", &Config::max_grad_norm,
+       "DQNs: each network's gradient is scaled down to this L2 norm before Adam's step when it "
+       "is longer (torch's clip_grad_norm_, network by network); 0 = no clipping; the HDC agents "
+       "ignore it",
+       Range{0, kInf, false, true}},
       {"threads", &Config::threads,
        "DQNs: LibTorch's threads (1 measures every algorithm per core; HDC is single-threaded)",
        Range{1, 256}},
@@ -331,7 +341,8 @@ void apply_assignment(Config& config, std::string_view assignment) {
   set_key(config, trim(assignment.substr(0, equals)), assignment.substr(equals + 1));
 }
 
-void apply_toml_text(Config& config, std::string_view text, std::string_view source_name) {
+void apply_toml_text(Config& config, std::string_view text, std::string_view source_name,
+                     const TomlTables& tables) {
   toml::table table;
   try {
     table = toml::parse(text, source_name);
@@ -340,12 +351,27 @@ void apply_toml_text(Config& config, std::string_view text, std::string_view sou
     throw Error(fmt::format("{}:{}:{}: malformed TOML: {}", source_name, where.begin.line,
                             where.begin.column, e.description()));
   }
+  const toml::table* selected = nullptr;
   for (const auto& [name, node] : table) {
+    if (const auto* section = node.as_table()) {
+      if (std::ranges::find(tables.known, name.str()) == tables.known.end()) {
+        throw Error(fmt::format("{}:{}: table [{}] names no algorithm (tables: {})", source_name,
+                                node.source().begin.line, name.str(),
+                                tables.known.empty() ? "none here" : fmt::format("{}", fmt::join(tables.known, ", "))));
+      }
+      // Every table is checked, so that a typo in one for another algorithm is found now.
+      Config unused;
+      for (const auto& [key, value] : *section) set_from_toml(unused, find_key(key.str()), value);
+      if (name.str() == tables.selected) selected = section;
+      continue;
+    }
     set_from_toml(config, find_key(name.str()), node);
   }
+  if (selected == nullptr) return;
+  for (const auto& [key, value] : *selected) set_from_toml(config, find_key(key.str()), value);
 }
 
-void apply_toml_file(Config& config, const std::filesystem::path& path) {
+void apply_toml_file(Config& config, const std::filesystem::path& path, const TomlTables& tables) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) {
     throw Error(fmt::format("config file '{}' does not exist or is not a file", path.string()));
@@ -353,7 +379,7 @@ void apply_toml_file(Config& config, const std::filesystem::path& path) {
   std::ifstream input(path);
   if (!input) throw Error(fmt::format("cannot read config file '{}'", path.string()));
   const std::string text((std::istreambuf_iterator<char>(input)), std::istreambuf_iterator<char>());
-  apply_toml_text(config, text, path.string());
+  apply_toml_text(config, text, path.string(), tables);
 }
 
 void validate(const Config& config) {

@@ -77,6 +77,40 @@ TEST(DdqnAgent, TrainsOnceTheBufferHoldsAMinibatch) {
   EXPECT_NE(agent.member_parameters(0), initial);
 }
 
+TEST(DdqnAgent, MakesGradientStepsUpdatesEachTimeOneIsDue) {
+  // rl-zoo's CartPole-v1 trains 128 times every 256 steps; here 3 times every 2 steps.
+  Config config = small("ddqn");
+  config.train_every = 2;
+  config.gradient_steps = 3;
+  DqnAgent agent(config, 4, 2, 0);
+  feed(agent, 8);  // due at steps 4, 6 and 8, the first with a full minibatch of 4
+  EXPECT_EQ(agent.updates(), 9);
+}
+
+TEST(DdqnAgent, TakesShorterStepsWithItsGradientClippedToATinyNorm) {
+  // Adam divides the gradient by its own running size, so clipping shows only once the clipped
+  // gradient is far below Adam's epsilon (1e-8): then the step shrinks with it.
+  Config clipped = small("ddqn");
+  clipped.max_grad_norm = 1e-12;
+  DqnAgent plain_agent(small("ddqn"), 4, 2, 0);
+  DqnAgent clipped_agent(clipped, 4, 2, 0);
+  const std::vector<float> initial = plain_agent.member_parameters(0);
+  ASSERT_EQ(clipped_agent.member_parameters(0), initial);
+  feed(plain_agent, 4);
+  feed(clipped_agent, 4);
+  ASSERT_EQ(plain_agent.updates(), 1);
+  double plain_step = 0;
+  double clipped_step = 0;
+  const auto plain_after = plain_agent.member_parameters(0);
+  const auto clipped_after = clipped_agent.member_parameters(0);
+  for (std::size_t i = 0; i < initial.size(); ++i) {
+    plain_step += std::abs(plain_after[i] - initial[i]);
+    clipped_step += std::abs(clipped_after[i] - initial[i]);
+  }
+  EXPECT_GT(plain_step, 0.0);
+  EXPECT_LT(clipped_step, 0.01 * plain_step);
+}
+
 TEST(BdqnAgent, MaskedOutNetworksKeepTheirParametersOnThatTransition) {
   // One stored transition, sampled as a minibatch of one: each network's first update sees it
   // exactly when its mask bit is set. (Only the first update shows this: later, Adam's momentum

@@ -3,8 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <string>
+
 #include "hdrl/agents/algorithms.hpp"
 #include "hdrl/config.hpp"
+#include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/run/task_defaults.hpp"
 
@@ -54,6 +58,29 @@ TEST(DdqnConfig, TaskDefaultsLeaveTheObservationsAsTheyAre) {
       EXPECT_EQ(config, preset_for(algorithm)) << algorithm << " on " << env;
     }
   }
+}
+
+// configs/zoo/: one file of rl-zoo's DQN settings per task the issue names, each a valid config of
+// every DQN algorithm, epsilon-greedy for DDQN alone.
+TEST(ZooConfigs, AreValidForEveryDqnAlgorithmAndLeaveTheEnsemblesGreedy) {
+  const std::filesystem::path zoo = std::filesystem::path(HDRL_SOURCE_DIR) / "configs" / "zoo";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(zoo)) {
+    const std::string task = entry.path().stem().string();
+    SCOPED_TRACE(task);
+    EXPECT_NO_THROW(make_env(task == "Chain" ? "Chain-10" : task)) << "no such environment";
+    for (const std::string_view algorithm : dqn_algorithms()) {
+      Config config = preset_for(algorithm);
+      apply_toml_file(config, entry.path(), {.selected = algorithm, .known = all_algorithms()});
+      EXPECT_NO_THROW(validate(config)) << algorithm;
+      EXPECT_EQ(config.hidden_sizes, (std::vector<int>{256, 256})) << algorithm;
+      EXPECT_EQ(config.max_grad_norm, 10.0) << algorithm;
+      EXPECT_EQ(config.ensemble_size, preset_for(algorithm).ensemble_size) << algorithm;
+      EXPECT_EQ(config.epsilon_start, algorithm == "ddqn" ? 1.0 : 0.0) << algorithm;
+    }
+    ++files;
+  }
+  EXPECT_EQ(files, 8);
 }
 
 TEST(DdqnConfig, ReadsHiddenSizesFromSetAndToml) {

@@ -149,6 +149,40 @@ TEST(Config, RejectsAnUnknownOrMistypedTomlKey) {
               HasSubstr("'dim' needs an integer"));
 }
 
+TEST(Config, AppliesTheSelectedAlgorithmsTableAfterTheTopLevelKeysAndSkipsTheOthers) {
+  const std::vector<std::string_view> algorithms{"ddqn", "bdqn"};
+  const std::string_view text =
+      "learning_rate = 0.002\nepsilon_min = 0.5\n[ddqn]\nepsilon_min = 0.04\n"
+      "[bdqn]\nensemble_size = 7\n";
+  Config ddqn;
+  apply_toml_text(ddqn, text, "zoo.toml", {.selected = "ddqn", .known = algorithms});
+  EXPECT_EQ(ddqn.learning_rate, 0.002);
+  EXPECT_EQ(ddqn.epsilon_min, 0.04);
+  EXPECT_EQ(ddqn.ensemble_size, Config{}.ensemble_size);
+  Config bdqn;
+  apply_toml_text(bdqn, text, "zoo.toml", {.selected = "bdqn", .known = algorithms});
+  EXPECT_EQ(bdqn.epsilon_min, 0.5);
+  EXPECT_EQ(bdqn.ensemble_size, 7);
+}
+
+TEST(Config, RejectsATableThatNamesNoAlgorithmOrHoldsABadKey) {
+  const std::vector<std::string_view> algorithms{"ddqn", "bdqn"};
+  Config config;
+  EXPECT_THAT(error_of([&] {
+                apply_toml_text(config, "[dqn]\ndim = 3\n", "zoo.toml",
+                                {.selected = "ddqn", .known = algorithms});
+              }),
+              HasSubstr("zoo.toml:1: table [dqn] names no algorithm (tables: ddqn, bdqn)"));
+  // A typo in another algorithm's table is found even when that table is not applied.
+  EXPECT_THAT(error_of([&] {
+                apply_toml_text(config, "[bdqn]\nensemble_sise = 3\n", "zoo.toml",
+                                {.selected = "ddqn", .known = algorithms});
+              }),
+              HasSubstr("unknown config key 'ensemble_sise'"));
+  EXPECT_THAT(error_of([&] { apply_toml_text(config, "[ddqn]\ndim = 3\n", "zoo.toml"); }),
+              HasSubstr("table [ddqn] names no algorithm (tables: none here)"));
+}
+
 TEST(Config, RejectsAMissingConfigFile) {
   Config config;
   EXPECT_THAT(error_of([&] { apply_toml_file(config, "no/such/file.toml"); }),

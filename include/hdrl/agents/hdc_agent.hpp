@@ -9,9 +9,9 @@
 //   act      encode s once, Q of the acting sub-model, greedy (ties broken at random) or,
 //            with probability epsilon, a uniformly random action;
 //   observe  store (s, a, r, s', terminated) with a Bernoulli(p) mask; every train_every steps,
-//            once the buffer holds a minibatch, sample B transitions, encode s and s' in one
-//            batched call and apply Eq. 4 to all sub-models at once; copy the target every
-//            target_sync steps or episodes.
+//            once the buffer holds a minibatch, gradient_steps times: sample B transitions,
+//            encode s and s' in one batched call and apply Eq. 4 to all sub-models at once;
+//            copy the target every target_sync steps or episodes.
 //
 // The config's pre_encode, batch_encode, mask_draw and stacked switch off (or on) the paper's
 // four edge optimisations one at a time (docs/method.md §5) to measure what each is worth.

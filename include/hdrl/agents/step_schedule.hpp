@@ -13,7 +13,7 @@ namespace hdrl {
 struct ScheduleState {
   long long steps = 0;     // transitions stored
   long long episodes = 0;  // episodes ended
-  long long updates = 0;   // training updates made
+  long long updates = 0;   // training updates made (gradient_steps each time one is due)
   int acting_member = 0;   // the sub-model (network) that acts
 
   bool operator==(const ScheduleState&) const = default;

@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "double_dqn_target.hpp"
+#include "gradient_clipping.hpp"
 #include "hdrl/agents/agent_support.hpp"
 #include "hdrl/error.hpp"
 
@@ -151,6 +152,21 @@ at::Tensor double_dqn_targets(const at::Tensor& next_online_q, const at::Tensor&
   return rewards + gamma * not_terminated * next_value;
 }
 
+void clip_gradient_norm_of_each_network(const std::vector<at::Tensor>& parameters,
+                                        double max_norm) {
+  torch::NoGradGuard no_grad;
+  torch::Tensor squared_norms = torch::zeros({parameters.front().size(0)});
+  for (const auto& parameter : parameters) {
+    squared_norms.add_(parameter.grad().square().flatten(1).sum(1));
+  }
+  const torch::Tensor scale = (max_norm / (squared_norms.sqrt_() + 1e-6)).clamp_max_(1.0);
+  for (const auto& parameter : parameters) {
+    std::vector<std::int64_t> shape(static_cast<std::size_t>(parameter.dim()), 1);
+    shape.front() = -1;
+    parameter.grad().mul_(scale.view(shape));
+  }
+}
+
 struct DqnAgent::Networks {
   Networks(const CommonConfig& config, const std::vector<std::int64_t>& sizes,
            at::Generator generator)
@@ -170,7 +186,8 @@ struct DqnAgent::Networks {
 };
 
 DqnAgent::DqnAgent(const Config& config, int observation_size, int action_count, std::uint64_t seed)
-    : OffPolicyAgent(config, observation_size, action_count, seed, MaskDraw::per_transition) {
+    : OffPolicyAgent(config, observation_size, action_count, seed, MaskDraw::per_transition),
+      max_grad_norm_(config.max_grad_norm) {
   // Process-wide: every algorithm is measured on config.threads cores (1 by default).
   torch::set_num_threads(config.threads);
   keep_freed_memory_in_process();
@@ -243,6 +260,7 @@ void DqnAgent::learn() {
   const torch::Tensor loss = losses.sum().div_(static_cast<double>(batch));
   nets.optimizer.zero_grad();
   loss.backward();
+  if (max_grad_norm_ > 0) clip_gradient_norm_of_each_network(nets.online.parameters(), max_grad_norm_);
   nets.optimizer.step();
 }
 

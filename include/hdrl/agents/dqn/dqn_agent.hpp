@@ -10,9 +10,10 @@
 //   act      with probability epsilon a uniformly random action, otherwise the argmax of the
 //            acting network's Q-values;
 //   observe  store (s, a, r, s', terminated) with a Bernoulli(p) mask; every train_every steps,
-//            once the buffer holds a minibatch, one Adam step on the masked Huber loss against
-//            the Double-DQN target for all k networks at once; copy the target networks every
-//            target_sync steps or episodes.
+//            once the buffer holds a minibatch, gradient_steps Adam steps on the masked Huber
+//            loss against the Double-DQN target for all k networks at once, each network's
+//            gradient clipped to max_grad_norm; copy the target networks every target_sync
+//            steps or episodes.
 //
 // LibTorch stays behind the pointer to Networks: only the library's own source file sees it.
 
@@ -44,6 +45,7 @@ class DqnAgent final : public OffPolicyAgent {
   void learn() override;
   void sync_target() override;
 
+  double max_grad_norm_;                // 0: no clipping
   std::unique_ptr<Networks> networks_;  // weight initialisation has a stream of its own
   Minibatch minibatch_;                 // scratch of learn
 };
