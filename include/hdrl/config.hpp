@@ -113,6 +113,12 @@ struct TomlTables {
 void apply_toml_file(Config& config, const std::filesystem::path& path, const TomlTables& tables = {});
 void apply_toml_text(Config& config, std::string_view text, std::string_view source_name,
                      const TomlTables& tables = {});
+// The keys that a TOML file sets for tables.selected, as --set assignments ("key=value", each
+// key once, with the value the file leaves it at): a file's settings in a form that a command
+// line carries, so that an experiment trial's arguments hold the settings themselves, not a
+// path. Checks the file as apply_toml_file does.
+std::vector<std::string> toml_file_as_assignments(const std::filesystem::path& path,
+                                                  const TomlTables& tables);
 
 // Throws hdrl::Error naming the first key whose value is out of its range (a choice is checked
 // as it is read).

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <type_traits>
 
 #include "hdrl/error.hpp"
@@ -380,6 +381,40 @@ void apply_toml_file(Config& config, const std::filesystem::path& path, const To
   if (!input) throw Error(fmt::format("cannot read config file '{}'", path.string()));
   const std::string text((std::istreambuf_iterator<char>(input)), std::istreambuf_iterator<char>());
   apply_toml_text(config, text, path.string(), tables);
+}
+
+namespace {
+
+// A key's value in to_json's form, as set_key reads it back.
+std::string assignment_text(const nlohmann::json& value) {
+  if (value.is_string()) return value.get<std::string>();
+  if (!value.is_array()) return value.dump();
+  std::vector<std::string> items;
+  for (const auto& item : value) items.push_back(item.dump());
+  return fmt::format("{}", fmt::join(items, ","));
+}
+
+}  // namespace
+
+std::vector<std::string> toml_file_as_assignments(const std::filesystem::path& path,
+                                                  const TomlTables& tables) {
+  Config config;
+  apply_toml_file(config, path, tables);
+  const toml::table table = toml::parse_file(path.string());
+  std::set<std::string> names;
+  for (const auto& [name, node] : table) {
+    if (!node.is_table()) {
+      names.insert(std::string(name.str()));
+    } else if (name.str() == tables.selected) {
+      for (const auto& [key, value] : *node.as_table()) names.insert(std::string(key.str()));
+    }
+  }
+  const nlohmann::json values = to_json(config);
+  std::vector<std::string> assignments;
+  for (const auto& name : names) {
+    assignments.push_back(fmt::format("{}={}", name, assignment_text(values.at(name))));
+  }
+  return assignments;
 }
 
 void validate(const Config& config) {

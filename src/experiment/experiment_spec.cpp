@@ -116,8 +116,24 @@ void read_size(const TableReader& reader, ExperimentSpec& spec) {
   if (auto v = reader.positive("seeds")) spec.seeds = static_cast<int>(*v);
 }
 
-Variant read_variant(const TableReader& reader) {
-  reader.allow_only({"name", "set", "algos", "value"});
+// Variant::config's "{task}" for `env`: Chain-20's file is Chain's.
+std::string task_of(const std::string& env) {
+  const std::string registered = registered_name(env);
+  return registered == env ? env : registered.substr(0, registered.size() - std::string("-N").size());
+}
+
+fs::path config_file_for(const fs::path& pattern, const std::string& env) {
+  std::string path = pattern.string();
+  const std::string placeholder = "{task}";
+  if (const auto at = path.find(placeholder); at != std::string::npos) {
+    path.replace(at, placeholder.size(), task_of(env));
+  }
+  return path;
+}
+
+// directory: the experiment file's, which a variant's config path is relative to.
+Variant read_variant(const TableReader& reader, const fs::path& directory) {
+  reader.allow_only({"name", "config", "set", "algos", "value"});
   Variant variant;
   variant.name = reader.text("name").value_or("");
   if (!is_plain_name(variant.name)) {
@@ -125,6 +141,7 @@ Variant read_variant(const TableReader& reader) {
                                      "- _ . = only",
                                      variant.name));
   }
+  if (auto config = reader.text("config")) variant.config = directory / *config;
   variant.sets = reader.texts("set").value_or(std::vector<std::string>{});
   variant.algos = reader.texts("algos").value_or(std::vector<std::string>{});
   variant.value = reader.number("value");
@@ -158,7 +175,13 @@ void check(const ExperimentSpec& spec, const std::string& file) {
       }
     }
   }
-  for (const auto& trial : spec.trials()) {
+  std::vector<Trial> trials;
+  try {
+    trials = spec.trials();  // reads the variants' config files
+  } catch (const Error& e) {
+    fail(e.what());
+  }
+  for (const auto& trial : trials) {
     // One check per configuration, whichever seeds it runs.
     if (trial.seed != static_cast<std::uint64_t>(spec.first_seed)) continue;
     try {
@@ -206,9 +229,14 @@ std::vector<Trial> ExperimentSpec::trials() const {
           std::find(variant.algos.begin(), variant.algos.end(), algo) == variant.algos.end()) {
         continue;
       }
-      std::vector<std::string> trial_sets = sets;
-      trial_sets.insert(trial_sets.end(), variant.sets.begin(), variant.sets.end());
       for (const auto& env : envs) {
+        std::vector<std::string> trial_sets;
+        if (variant.config) {
+          trial_sets = toml_file_as_assignments(config_file_for(*variant.config, env),
+                                                {.selected = algo, .known = all_algorithms()});
+        }
+        trial_sets.insert(trial_sets.end(), sets.begin(), sets.end());
+        trial_sets.insert(trial_sets.end(), variant.sets.begin(), variant.sets.end());
         for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
           all.push_back({.variant = variant.name,
                          .algo = algo,
@@ -258,7 +286,7 @@ ExperimentSpec load_experiment(const fs::path& directory, const std::string& nam
   }
   if (const toml::array* variants = reader.tables("variants")) {
     for (const auto& node : *variants) {
-      spec.variants.push_back(read_variant(reader.nested(*node.as_table())));
+      spec.variants.push_back(read_variant(reader.nested(*node.as_table()), directory));
     }
   }
   if (spec.variants.empty()) spec.variants.push_back({.name = "default"});

@@ -118,6 +118,32 @@ TEST_F(DocTables, EpisodeCountsCountEveryEpisodeOfEveryTrial) {
   EXPECT_EQ(cells[5], "18");
 }
 
+TEST_F(DocTables, FirstReachFindsTheFirstWholeWindowAtTheThresholdAndCountsTheBudget) {
+  // Seed 0: returns 0 for ten episodes, then 10: the 20-episode average first reaches 5 at
+  // episode 20 (ten 0s and ten 10s), after 20 x 7 = 140 steps. Seed 1 never returns more than 0.
+  for (const int seed : {0, 1}) {
+    const fs::path trial = dir_ / "experiment" / "trials" / "zoo" / "ddqn" / "Chain-10" /
+                           fmt::format("seed-{}", seed);
+    fs::create_directories(trial);
+    std::string csv = "episode,return,length,total_steps,wall_seconds,furthest_state\n";
+    for (int episode = 1; episode <= 30; ++episode) {
+      const int episode_return = seed == 0 && episode > 10 ? 10 : 0;
+      csv += fmt::format("{},{},7,{},0.1,1\n", episode, episode_return, 7 * episode);
+    }
+    write_file((trial / "episodes.csv").lexically_relative(dir_).string(), csv);
+  }
+  const auto lines = table("first_reach.py", "--threshold Chain-10=5 --within Chain-10=100");
+  ASSERT_EQ(lines.size(), 3U);
+  const auto cells = cells_of(lines[2]);
+  ASSERT_EQ(cells.size(), 7U);
+  EXPECT_EQ(cells[4], "20 (140), never");
+  EXPECT_EQ(cells[5], "0 of 2 within 100 steps");  // 140 steps is past the budget
+  const auto generous = table("first_reach.py", "--threshold Chain-10=5");
+  ASSERT_EQ(generous.size(), 3U);
+  EXPECT_EQ(cells_of(generous[2])[5], "1 of 2");
+  EXPECT_EQ(cells_of(generous[2])[6], "140");
+}
+
 TEST_F(DocTables, ScriptsNameWhatIsMissingAndFail) {
   fs::create_directories(dir_ / "experiment");
   const auto usage = script("experiment_table.py", "--by-size");
@@ -126,6 +152,9 @@ TEST_F(DocTables, ScriptsNameWhatIsMissingAndFail) {
   const auto counts = script("episode_counts.py", "");
   EXPECT_NE(counts.exit_code, 0);
   EXPECT_THAT(counts.output, HasSubstr("no finished trials under trials/"));
+  const auto reach = script("first_reach.py", "--threshold CartPole-v1");
+  EXPECT_NE(reach.exit_code, 0);
+  EXPECT_THAT(reach.output, HasSubstr("--threshold 'CartPole-v1' is not ENV=VALUE"));
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 
 #include "../support/scratch_directory.hpp"
 #include "../support/error_of.hpp"
+#include "hdrl/agents/algorithms.hpp"
+#include "hdrl/config.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
@@ -99,6 +101,39 @@ TEST_F(ExperimentFile, GivesEveryTrialItsSetBeforeItsVariantsSet) {
   const std::vector<Trial> trials = load_experiment(dir_, "fixed", false).trials();
   ASSERT_EQ(trials.size(), 1U);
   EXPECT_EQ(trials[0].sets, (std::vector<std::string>{"prior_unit=element", "obs_scale=0.1"}));
+}
+
+TEST_F(ExperimentFile, PutsEachTasksConfigFileIntoItsTrialsArgumentsBeforeTheSets) {
+  fs::create_directories(dir_ / "zoo");
+  write_file("zoo/Chain.toml", "learning_rate = 0.002\n[ddqn]\nepsilon_min = 0.04\n");
+  write_file("zoo/CartPole-v1.toml", "hidden_sizes = [256, 256]\n");
+  write_file("tuned.toml",
+             "algos = [\"ddqn\", \"bdqn\"]\nenvs = [\"Chain-20\", \"CartPole-v1\"]\n"
+             "episodes = 5\nseeds = 1\nset = [\"gamma=0.9\"]\n[[variants]]\nname = \"zoo\"\n"
+             "config = \"zoo/{task}.toml\"\n");
+  const std::vector<Trial> trials = load_experiment(dir_, "tuned", false).trials();
+  ASSERT_EQ(trials.size(), 4U);
+  // ddqn on Chain-20 and CartPole-v1, then bdqn on both, without the [ddqn] table.
+  EXPECT_EQ(trials[0].sets,
+            (std::vector<std::string>{"epsilon_min=0.04", "learning_rate=0.002", "gamma=0.9"}));
+  EXPECT_EQ(trials[1].sets, (std::vector<std::string>{"hidden_sizes=256,256", "gamma=0.9"}));
+  EXPECT_EQ(trials[2].sets, (std::vector<std::string>{"learning_rate=0.002", "gamma=0.9"}));
+  // Read back as hdrl train reads its --set, the assignments give what the file gives.
+  Config from_file = preset_for("ddqn");
+  apply_toml_file(from_file, dir_ / "zoo" / "Chain.toml",
+                  {.selected = "ddqn", .known = all_algorithms()});
+  Config from_sets = preset_for("ddqn");
+  for (const auto& assignment : trials[0].sets) apply_assignment(from_sets, assignment);
+  from_sets.gamma = from_file.gamma;
+  EXPECT_EQ(from_sets, from_file);
+}
+
+TEST_F(ExperimentFile, NamesAVariantsMissingConfigFile) {
+  write_file("tuned.toml",
+             "algos = [\"ddqn\"]\nenvs = [\"Chain-20\"]\nepisodes = 5\n[[variants]]\n"
+             "name = \"zoo\"\nconfig = \"zoo/{task}.toml\"\n");
+  EXPECT_THAT(testing::error_of([&] { load_experiment(dir_, "tuned", false); }),
+              HasSubstr("zoo/Chain.toml' does not exist"));
 }
 
 TEST(KeepOnly, KeepsTheNamedAlgorithmsAndEnvironmentsInTheExperimentsOrder) {

@@ -17,6 +17,11 @@ namespace hdrl {
 // A named set of config overrides (--set key=value), optionally for some algorithms only.
 struct Variant {
   std::string name;
+  // A TOML config file for each environment, read as `hdrl train --config` reads it, before the
+  // experiment's and the variant's sets: its path, with "{task}" standing for the environment's
+  // name less a family's size (Chain-20: Chain). Its keys go into the trial's arguments as sets,
+  // so that a trial is identified by the settings themselves.
+  std::optional<std::filesystem::path> config{};
   std::vector<std::string> sets{};
   std::vector<std::string> algos{};  // empty: every algorithm of the experiment
   std::optional<double> value{};   // the swept quantity's value, for plots against it

@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""When each trial of an experiment (DIR/trials/VARIANT/ALGO/ENV/seed-S) first reached a
+threshold: the first episode whose 20-episode average return (over 20 whole episodes, hdrl's
+kAverageWindow) is at least the environment's threshold, and the environment steps taken by
+then. Prints a Markdown table, one row per variant, algorithm and environment: each seed's
+"episode (steps)" or "never", how many seeds reached it (within --within's steps, where
+given), and the median steps of those that did.
+
+usage: first_reach.py DIR --threshold ENV=RETURN [--threshold ...] [--within ENV=STEPS ...]
+"""
+
+import argparse
+import csv
+import statistics
+from pathlib import Path
+
+# hdrl's kAverageWindow (include/hdrl/run/moving_average.hpp): the paper's 20-episode average.
+AVERAGE_WINDOW = 20
+
+
+def pairs(texts, what):
+    values = {}
+    for text in texts:
+        name, sep, value = text.partition("=")
+        if not sep or not name:
+            raise SystemExit(f"--{what} '{text}' is not ENV=VALUE")
+        try:
+            values[name] = float(value)
+        except ValueError:
+            raise SystemExit(f"--{what} '{text}': '{value}' is not a number")
+    return values
+
+
+def first_reach(rows, threshold):
+    """(episode, total steps) of the first full window averaging >= threshold, or None."""
+    returns = [float(row["return"]) for row in rows]
+    for end in range(AVERAGE_WINDOW, len(returns) + 1):
+        if sum(returns[end - AVERAGE_WINDOW:end]) / AVERAGE_WINDOW >= threshold:
+            row = rows[end - 1]
+            return int(row["episode"]), int(row["total_steps"])
+    return None
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("directory", type=Path)
+    parser.add_argument("--threshold", action="append", default=[], required=True)
+    parser.add_argument("--within", action="append", default=[])
+    args = parser.parse_args()
+    thresholds = pairs(args.threshold, "threshold")
+    budgets = pairs(args.within, "within")
+
+    groups = {}
+    for episodes_file in sorted((args.directory / "trials").glob("*/*/*/seed-*/episodes.csv")):
+        variant, algo, env, seed = episodes_file.parts[-5:-1]
+        if env not in thresholds:
+            continue
+        with episodes_file.open() as f:
+            rows = list(csv.DictReader(f))
+        groups.setdefault((variant, algo, env), []).append(
+            (int(seed.removeprefix("seed-")), first_reach(rows, thresholds[env])))
+    if not groups:
+        raise SystemExit(f"no finished trials under {args.directory / 'trials'} of the "
+                         f"environments {', '.join(thresholds)}")
+
+    print("| variant | algorithm | environment | threshold | first reached, per seed: episode "
+          "(steps) | seeds that reached it | median steps |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for (variant, algo, env), trials in groups.items():
+        trials.sort()
+        budget = budgets.get(env)
+        reached = [hit[1] for _, hit in trials if hit and (budget is None or hit[1] <= budget)]
+        per_seed = ", ".join(f"{hit[0]} ({hit[1]})" if hit else "never" for _, hit in trials)
+        count = f"{len(reached)} of {len(trials)}"
+        if budget is not None:
+            count += f" within {budget:g} steps"
+        median = f"{statistics.median(reached):g}" if reached else "-"
+        print(f"| {variant} | {algo} | {env} | {thresholds[env]:g} | {per_seed} | {count} "
+              f"| {median} |")
+
+
+if __name__ == "__main__":
+    main()
