@@ -40,10 +40,10 @@ TEST(Experiments, EveryFileInTheRepositoryLoadsAtFullAndQuickSize) {
 
 TEST(Experiments, CartPoleRunsAllSixAlgorithmsForFourHundredEpisodes) {
   const ExperimentSpec spec = load_experiment(kExperiments, "cartpole", false);
-  EXPECT_EQ(spec.trials().size(), 6U * 5U);
+  EXPECT_EQ(spec.trials().size(), (6U + 2U) * 5U);  // the zoo variant: DDQN and BDQN again
   EXPECT_EQ(spec.episodes, 400);
   const ExperimentSpec quick = load_experiment(kExperiments, "cartpole", true);
-  EXPECT_EQ(quick.trials().size(), 6U * 2U);
+  EXPECT_EQ(quick.trials().size(), (6U + 2U) * 2U);
   EXPECT_EQ(quick.algos, spec.algos);
 }
 
