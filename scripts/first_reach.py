@@ -4,9 +4,12 @@ threshold: the first episode whose 20-episode average return (over 20 whole epis
 kAverageWindow) is at least the environment's threshold, and the environment steps taken by
 then. Prints a Markdown table, one row per variant, algorithm and environment: each seed's
 "episode (steps)" or "never", how many seeds reached it (within --within's steps, where
-given), and the median steps of those that did.
+given), and the median steps of those that did. --plot draws the same as one panel per
+environment: each seed's steps as a dot, the median as a bar, a seed that never reached it as
+a cross at the right-hand edge.
 
 usage: first_reach.py DIR --threshold ENV=RETURN [--threshold ...] [--within ENV=STEPS ...]
+                      [--plot FILE.png]
 """
 
 import argparse
@@ -46,6 +49,7 @@ def main():
     parser.add_argument("directory", type=Path)
     parser.add_argument("--threshold", action="append", default=[], required=True)
     parser.add_argument("--within", action="append", default=[])
+    parser.add_argument("--plot", type=Path)
     args = parser.parse_args()
     thresholds = pairs(args.threshold, "threshold")
     budgets = pairs(args.within, "within")
@@ -58,7 +62,8 @@ def main():
         with episodes_file.open() as f:
             rows = list(csv.DictReader(f))
         groups.setdefault((variant, algo, env), []).append(
-            (int(seed.removeprefix("seed-")), first_reach(rows, thresholds[env])))
+            (int(seed.removeprefix("seed-")), first_reach(rows, thresholds[env]),
+             int(rows[-1]["total_steps"]) if rows else 0))
     if not groups:
         raise SystemExit(f"no finished trials under {args.directory / 'trials'} of the "
                          f"environments {', '.join(thresholds)}")
@@ -69,14 +74,48 @@ def main():
     for (variant, algo, env), trials in groups.items():
         trials.sort()
         budget = budgets.get(env)
-        reached = [hit[1] for _, hit in trials if hit and (budget is None or hit[1] <= budget)]
-        per_seed = ", ".join(f"{hit[0]} ({hit[1]})" if hit else "never" for _, hit in trials)
+        reached = [hit[1] for _, hit, _ in trials if hit and (budget is None or hit[1] <= budget)]
+        per_seed = ", ".join(f"{hit[0]} ({hit[1]})" if hit else "never" for _, hit, _ in trials)
         count = f"{len(reached)} of {len(trials)}"
         if budget is not None:
             count += f" within {budget:g} steps"
         median = f"{statistics.median(reached):g}" if reached else "-"
         print(f"| {variant} | {algo} | {env} | {thresholds[env]:g} | {per_seed} | {count} "
               f"| {median} |")
+    if args.plot:
+        plot(groups, thresholds, args.plot)
+
+
+def plot(groups, thresholds, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    envs = list(dict.fromkeys(env for _, _, env in groups))
+    fig, axes = plt.subplots(1, len(envs), figsize=(5.5 * len(envs), 0.6 * len(groups) + 1.5),
+                             squeeze=False)
+    for ax, env in zip(axes[0], envs):
+        rows = [(f"{algo.upper()} {variant}", trials)
+                for (variant, algo, group_env), trials in groups.items() if group_env == env]
+        # The longest run's steps: a seed that never reached the threshold ran at most that long.
+        edge = max(steps_run for _, trials in rows for _, _, steps_run in trials)
+        for y, (name, trials) in enumerate(rows):
+            steps = [hit[1] for _, hit, _ in trials if hit]
+            if steps:
+                ax.barh(y, statistics.median(steps), color="tab:blue", alpha=0.3)
+                ax.plot(steps, [y] * len(steps), "o", color="tab:blue")
+            never = sum(1 for _, hit, _ in trials if not hit)
+            if never:
+                ax.plot([edge], [y], "x", color="tab:red", markersize=9)
+                ax.annotate(f"{never} never", (edge, y), textcoords="offset points",
+                            xytext=(-8, 8), ha="right", color="tab:red")
+        ax.set_yticks(range(len(rows)), [name for name, _ in rows])
+        ax.set_xlim(0, edge * 1.05)
+        ax.set_xlabel("environment steps to first reach it (x: never)")
+        ax.set_title(f"{env}: 20-episode average >= {thresholds[env]:g}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
 
 
 if __name__ == "__main__":

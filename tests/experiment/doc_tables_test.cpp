@@ -138,10 +138,12 @@ TEST_F(DocTables, FirstReachFindsTheFirstWholeWindowAtTheThresholdAndCountsTheBu
   ASSERT_EQ(cells.size(), 7U);
   EXPECT_EQ(cells[4], "20 (140), never");
   EXPECT_EQ(cells[5], "0 of 2 within 100 steps");  // 140 steps is past the budget
-  const auto generous = table("first_reach.py", "--threshold Chain-10=5");
+  const auto generous = table(
+      "first_reach.py", fmt::format("--threshold Chain-10=5 --plot '{}'", (dir_ / "reach.png").string()));
   ASSERT_EQ(generous.size(), 3U);
   EXPECT_EQ(cells_of(generous[2])[5], "1 of 2");
   EXPECT_EQ(cells_of(generous[2])[6], "140");
+  EXPECT_GT(fs::file_size(dir_ / "reach.png"), 1000U);
 }
 
 TEST_F(DocTables, ScriptsNameWhatIsMissingAndFail) {
