@@ -24,17 +24,21 @@ TIMES = {"wall_seconds", "us_per_step", "speedup", "seconds_per_episode"}
 def experiment_file_with_one_variant(name, variant, directory):
     text = (ROOT / "experiments" / f"{name}.toml").read_text()
     spec = tomllib.loads(text)
-    if variant == "default":
-        if "variants" in spec:
-            sys.exit(f"{name} has variants: name one")
+    if "variants" not in spec:
+        if variant != "default":
+            sys.exit(f"{name} has no variants: name 'default'")
         (directory / f"{name}.toml").write_text(text)
         return
-    kept = [v for v in spec.get("variants", []) if v["name"] == variant]
+    kept = [dict(v) for v in spec["variants"] if v["name"] == variant]
     if not kept:
         sys.exit(f"{name} has no variant '{variant}'")
     # The baseline variant of a speed-up ratio is kept too, so that the ratio exists.
     baseline = spec.get("baseline")
-    kept += [v for v in spec["variants"] if v["name"] == baseline and v["name"] != variant]
+    kept += [dict(v) for v in spec["variants"] if v["name"] == baseline and v["name"] != variant]
+    # A variant's config file is relative to the experiment's file, which moves to `directory`.
+    for v in kept:
+        if "config" in v:
+            v["config"] = str((ROOT / "experiments" / v["config"]).resolve())
     head = text.split("[[variants]]")[0]
     variants = "".join("\n[[variants]]\n" + "".join(f"{key} = {json.dumps(value)}\n"
                                                     for key, value in v.items())

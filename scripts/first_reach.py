@@ -6,10 +6,12 @@ then. Prints a Markdown table, one row per variant, algorithm and environment: e
 "episode (steps)" or "never", how many seeds reached it (within --within's steps, where
 given), and the median steps of those that did. --plot draws the same as one panel per
 environment: each seed's steps as a dot, the median as a bar, a seed that never reached it as
-a cross at the right-hand edge.
+a cross at the right-hand edge. --evaluations reads the trials' greedy evaluations
+(evaluations.csv, `hdrl train --eval-every`) instead: the first evaluation whose mean return
+is at least the threshold, and the training episodes and steps by then.
 
 usage: first_reach.py DIR --threshold ENV=RETURN [--threshold ...] [--within ENV=STEPS ...]
-                      [--plot FILE.png]
+                      [--evaluations] [--plot FILE.png]
 """
 
 import argparse
@@ -44,32 +46,44 @@ def first_reach(rows, threshold):
     return None
 
 
+def first_evaluation_reach(rows, threshold):
+    """(training episodes, total steps) of the first evaluation averaging >= threshold, or None."""
+    for row in rows:
+        if float(row["mean_return"]) >= threshold:
+            return int(row["episodes"]), int(row["total_steps"])
+    return None
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("directory", type=Path)
     parser.add_argument("--threshold", action="append", default=[], required=True)
     parser.add_argument("--within", action="append", default=[])
+    parser.add_argument("--evaluations", action="store_true")
     parser.add_argument("--plot", type=Path)
     args = parser.parse_args()
     thresholds = pairs(args.threshold, "threshold")
     budgets = pairs(args.within, "within")
 
+    name, reach = (("evaluations.csv", first_evaluation_reach) if args.evaluations
+                   else ("episodes.csv", first_reach))
     groups = {}
-    for episodes_file in sorted((args.directory / "trials").glob("*/*/*/seed-*/episodes.csv")):
-        variant, algo, env, seed = episodes_file.parts[-5:-1]
+    for results_file in sorted((args.directory / "trials").glob(f"*/*/*/seed-*/{name}")):
+        variant, algo, env, seed = results_file.parts[-5:-1]
         if env not in thresholds:
             continue
-        with episodes_file.open() as f:
+        with results_file.open() as f:
             rows = list(csv.DictReader(f))
         groups.setdefault((variant, algo, env), []).append(
-            (int(seed.removeprefix("seed-")), first_reach(rows, thresholds[env]),
+            (int(seed.removeprefix("seed-")), reach(rows, thresholds[env]),
              int(rows[-1]["total_steps"]) if rows else 0))
     if not groups:
-        raise SystemExit(f"no finished trials under {args.directory / 'trials'} of the "
+        raise SystemExit(f"no {name} under {args.directory / 'trials'} of the "
                          f"environments {', '.join(thresholds)}")
 
-    print("| variant | algorithm | environment | threshold | first reached, per seed: episode "
-          "(steps) | seeds that reached it | median steps |")
+    measure = "greedy evaluation's mean" if args.evaluations else "20-episode average"
+    print(f"| variant | algorithm | environment | threshold ({measure}) | first reached, per "
+          "seed: episode (steps) | seeds that reached it | median steps |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for (variant, algo, env), trials in groups.items():
         trials.sort()
@@ -83,10 +97,10 @@ def main():
         print(f"| {variant} | {algo} | {env} | {thresholds[env]:g} | {per_seed} | {count} "
               f"| {median} |")
     if args.plot:
-        plot(groups, thresholds, args.plot)
+        plot(groups, thresholds, measure, args.plot)
 
 
-def plot(groups, thresholds, path):
+def plot(groups, thresholds, measure, path):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -113,7 +127,7 @@ def plot(groups, thresholds, path):
         ax.set_yticks(range(len(rows)), [name for name, _ in rows])
         ax.set_xlim(0, edge * 1.05)
         ax.set_xlabel("environment steps to first reach it (x: never)")
-        ax.set_title(f"{env}: 20-episode average >= {thresholds[env]:g}")
+        ax.set_title(f"{env}: {measure} >= {thresholds[env]:g}")
     fig.tight_layout()
     fig.savefig(path, dpi=100)
 

@@ -23,6 +23,10 @@ class Agent {
 
   virtual void on_episode_start() = 0;
   virtual int act(std::span<const float> observation) = 0;
+  // The action of the policy learnt so far, for evaluation: no exploration, and nothing moved
+  // that decides training (no generator, counter or schedule), so that evaluating between steps
+  // leaves the training run as it would have been.
+  virtual int greedy_act(std::span<const float> observation) = 0;
   // Stores the transition and trains when the schedule says so.
   virtual void observe(const Transition& transition) = 0;
   virtual void on_episode_end() = 0;

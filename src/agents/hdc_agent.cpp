@@ -21,7 +21,8 @@ double prior_element_scale(const Config& config) {
 }  // namespace
 
 HdcAgent::HdcAgent(const Config& config, int observation_size, int action_count, std::uint64_t seed)
-    : OffPolicyAgent(config, observation_size, action_count, seed, config.mask_draw),
+    : OffPolicyAgent(config, observation_size, action_count, seed, config.mask_draw,
+                     TieBreak::at_random),
       config_(config),
       init_rng_(Pcg64::for_stream(seed, kInitStream)),
       encoder_(observation_size, config.dim, config.bias_phase, config.obs_scale, init_rng_),
@@ -36,18 +37,11 @@ void HdcAgent::encode_latest(std::span<const float> observation) {
   if (config_.pre_encode) cached_observation_.assign(observation.begin(), observation.end());
 }
 
-int HdcAgent::greedy_action(int member, std::span<const float> observation) {
+void HdcAgent::member_q_values(int member, std::span<const float> observation,
+                               std::span<float> q) {
   encode_latest(observation);
-  const Vector q = ensemble_.member_q_values(member, cached_features_.row(0));
-  // Ties are broken at random: a zero model (QHD at the start, or on a sparse task) would
-  // otherwise always pick the first action and never see a reward.
-  const float best = q.maxCoeff();
-  int ties = 0;
-  int choice = 0;
-  for (int a = 0; a < action_count(); ++a) {
-    if (q(a) == best && acting_rng().integers(0, ++ties) == 0) choice = a;
-  }
-  return choice;
+  const Vector values = ensemble_.member_q_values(member, cached_features_.row(0));
+  std::copy(values.begin(), values.end(), q.begin());
 }
 
 void HdcAgent::on_stored(int slot, const Transition& transition) {

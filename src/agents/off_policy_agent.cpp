@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "hdrl/agents/agent_support.hpp"
@@ -10,7 +11,7 @@
 namespace hdrl {
 
 OffPolicyAgent::OffPolicyAgent(const Config& config, int observation_size, int action_count,
-                               std::uint64_t seed, MaskDraw mask_draw)
+                               std::uint64_t seed, MaskDraw mask_draw, TieBreak acting_ties)
     : common_(validated(config)),
       observation_size_(observation_size),
       action_count_(action_count),
@@ -18,7 +19,10 @@ OffPolicyAgent::OffPolicyAgent(const Config& config, int observation_size, int a
       replay_rng_(Pcg64::for_stream(seed, kReplayStream)),
       replay_(config.replay_capacity, observation_size, config.ensemble_size, config.mask_prob,
               mask_draw),
-      schedule_(common_) {
+      schedule_(common_),
+      acting_ties_(acting_ties),
+      q_values_(static_cast<std::size_t>(std::max(action_count, 0))),
+      greedy_votes_(q_values_.size()) {
   if (action_count <= 0) throw Error(fmt::format("agent needs actions, got {}", action_count));
 }
 
@@ -33,7 +37,35 @@ int OffPolicyAgent::act(std::span<const float> observation) {
   if (acting_rng_.uniform() < schedule_.epsilon()) {
     return static_cast<int>(acting_rng_.integers(0, action_count_));
   }
-  return greedy_action(schedule_.state().acting_member, observation);
+  const int member = schedule_.state().acting_member;
+  if (acting_ties_ == TieBreak::lowest_action) return member_greedy_action(member, observation);
+  member_q_values(member, observation, q_values_);
+  const float best = *std::max_element(q_values_.begin(), q_values_.end());
+  int ties = 0;
+  int choice = 0;
+  for (int a = 0; a < action_count_; ++a) {
+    if (q_values_[static_cast<std::size_t>(a)] == best && acting_rng_.integers(0, ++ties) == 0) {
+      choice = a;
+    }
+  }
+  return choice;
+}
+
+int OffPolicyAgent::member_greedy_action(int member, std::span<const float> observation) {
+  member_q_values(member, observation, q_values_);
+  return static_cast<int>(std::max_element(q_values_.begin(), q_values_.end()) -
+                          q_values_.begin());
+}
+
+int OffPolicyAgent::greedy_act(std::span<const float> observation) {
+  require_observation(observation, observation_size_);
+  if (common_.ensemble_size == 1) return member_greedy_action(0, observation);
+  std::fill(greedy_votes_.begin(), greedy_votes_.end(), 0);
+  for (int member = 0; member < common_.ensemble_size; ++member) {
+    ++greedy_votes_[static_cast<std::size_t>(member_greedy_action(member, observation))];
+  }
+  return static_cast<int>(std::max_element(greedy_votes_.begin(), greedy_votes_.end()) -
+                          greedy_votes_.begin());
 }
 
 void OffPolicyAgent::observe(const Transition& transition) {

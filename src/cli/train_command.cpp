@@ -36,6 +36,8 @@ struct TrainArgs {
   std::vector<std::string> env_opts;
   std::optional<double> solve_return;
   long long solve_count = 0;
+  std::optional<long long> eval_every;
+  int eval_episodes = 10;
   bool overwrite = false;
 };
 
@@ -69,6 +71,15 @@ TrainingPlan build_plan(const TrainArgs& args) {
     if (value && *value <= 0) throw Error(fmt::format("{} must be positive, got {}", name, *value));
   }
   TrainingPlan plan{.episodes = args.episodes, .steps = args.steps};
+  if (args.eval_every) {
+    if (*args.eval_every <= 0) {
+      throw Error(fmt::format("--eval-every must be positive, got {}", *args.eval_every));
+    }
+    if (args.eval_episodes <= 0) {
+      throw Error(fmt::format("--eval-episodes must be positive, got {}", args.eval_episodes));
+    }
+    plan.evaluation = EvaluationPlan{.every_steps = *args.eval_every, .episodes = args.eval_episodes};
+  }
   if (!args.solve_return) return plan;
   if (!std::isfinite(*args.solve_return)) throw Error("--solve-return must be a finite number");
   if (args.solve_count <= 0) {
@@ -82,6 +93,8 @@ void run(const TrainArgs& args) {
   const EnvOptions env_options = parse_env_options(args.env_opts);
   const TrainingPlan plan = build_plan(args);
   std::unique_ptr<Env> env = make_env(args.env, env_options);
+  // Evaluation plays on an environment of its own, so that training's episodes stay as they are.
+  std::unique_ptr<Env> evaluation_env = plan.evaluation ? make_env(args.env, env_options) : nullptr;
   const Config config = build_config(args);
   report_task_defaults(args);
   const auto observation_size = static_cast<int>(env->observation_space().size());
@@ -98,7 +111,8 @@ void run(const TrainArgs& args) {
             "{} {} | episode {} | return {:g} | avg{} {:.1f} | {:.0f} steps/s", args.algo, args.env,
             episode.episode, episode.episode_return, kAverageWindow, mean_return_last20,
             static_cast<double>(episode.total_steps) / std::max(episode.wall_seconds, 1e-9)));
-      });
+      },
+      evaluation_env.get());
   progress.finish();
 
   const RunTotals& totals = outcome.totals;
@@ -114,6 +128,13 @@ void run(const TrainArgs& args) {
       outcome.mean_return_last20 ? fmt::format("{:.2f}", *outcome.mean_return_last20)
                                  : std::string("n/a"),
       args.out, args.out);
+  if (const auto& best = outcome.best_evaluation) {
+    std::cout << fmt::format(
+        "greedy evaluation ({} episodes every {} steps): last {:.2f}, best {:.2f} at step {}; "
+        "wrote {}/evaluations.csv\n",
+        plan.evaluation->episodes, plan.evaluation->every_steps,
+        outcome.last_evaluation->mean_return, best->mean_return, best->total_steps, args.out);
+  }
 }
 
 }  // namespace
@@ -143,6 +164,13 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--solve-count", args->solve_count, "Solve rule: episodes needed")
       ->needs(solve_return);
   solve_return->needs(cmd->get_option("--solve-count"));
+  auto* eval_every = cmd->add_option(
+      "--eval-every", args->eval_every,
+      "Every STEPS environment steps, evaluate the policy greedily (an ensemble by majority "
+      "vote) on an environment of its own, into DIR/evaluations.csv; training is unchanged");
+  cmd->add_option("--eval-episodes", args->eval_episodes, "Episodes of each evaluation")
+      ->capture_default_str()
+      ->needs(eval_every);
   cmd->add_flag("--overwrite", args->overwrite, "Replace a run already in --out");
   cmd->footer("Config keys (TOML files and --set use the same names):\n" + describe_keys());
   cmd->callback([args] {

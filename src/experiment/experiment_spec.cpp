@@ -214,6 +214,10 @@ std::vector<std::string> Trial::train_arguments() const {
   if (episodes) args.insert(args.end(), {"--episodes", std::to_string(*episodes)});
   if (steps) args.insert(args.end(), {"--steps", std::to_string(*steps)});
   for (const auto& assignment : sets) args.insert(args.end(), {"--set", assignment});
+  if (evaluation) {
+    args.insert(args.end(), {"--eval-every", std::to_string(evaluation->every_steps),
+                             "--eval-episodes", std::to_string(evaluation->episodes)});
+  }
   if (solve) {
     args.insert(args.end(), {"--solve-return", fmt::format("{}", solve->min_return),
                              "--solve-count", std::to_string(solve->count)});
@@ -245,7 +249,8 @@ std::vector<Trial> ExperimentSpec::trials() const {
                          .sets = trial_sets,
                          .episodes = episodes,
                          .steps = steps,
-                         .solve = solve});
+                         .solve = solve,
+                         .evaluation = evaluation});
         }
       }
     }
@@ -269,7 +274,7 @@ ExperimentSpec load_experiment(const fs::path& directory, const std::string& nam
   }
   const TableReader reader(table, path.string());
   reader.allow_only({"description", "set", "algos", "envs", "episodes", "steps", "seeds",
-                     "jobs", "solve", "variants", "baseline", "variable", "plots", "quick"});
+                     "jobs", "solve", "evaluation", "variants", "baseline", "variable", "plots", "quick"});
   ExperimentSpec spec;
   spec.name = name;
   spec.description = reader.text("description").value_or("");
@@ -283,6 +288,16 @@ ExperimentSpec load_experiment(const fs::path& directory, const std::string& nam
     const auto count = solve_reader.positive("count");
     if (!min_return || !count) solve_reader.fail(nullptr, "'solve' needs 'return' and 'count'");
     spec.solve = SolveRule{*min_return, *count};
+  }
+  if (const toml::table* evaluation = reader.table("evaluation")) {
+    const TableReader evaluation_reader = reader.nested(*evaluation);
+    evaluation_reader.allow_only({"every", "episodes"});
+    const auto every = evaluation_reader.positive("every");
+    const auto episodes = evaluation_reader.positive("episodes");
+    if (!every || !episodes) {
+      evaluation_reader.fail(nullptr, "'evaluation' needs 'every' (steps) and 'episodes'");
+    }
+    spec.evaluation = EvaluationPlan{.every_steps = *every, .episodes = static_cast<int>(*episodes)};
   }
   if (const toml::array* variants = reader.tables("variants")) {
     for (const auto& node : *variants) {

@@ -1,5 +1,5 @@
 # The layer that sees both environments and agents; they never see each other.
 add_library(hdrl_run STATIC train_loop.cpp task_defaults.cpp run_recorder.cpp make_policy.cpp
-  recorded_training.cpp)
+  recorded_training.cpp evaluation.cpp)
 target_link_libraries(hdrl_run PUBLIC hdrl_core hdrl_envs hdrl_agents nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt hdrl_warnings hdrl_arch)

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "hdrl/error.hpp"
 #include "hdrl/run/moving_average.hpp"
@@ -27,20 +29,57 @@ std::function<bool(const EpisodeRecord&)> stop_when_solved(
   };
 }
 
+// The StepHook that evaluates the agent on `env` and records each evaluation.
+StepHook evaluating_every(const EvaluationPlan& plan, Env* env, Agent& agent, std::uint64_t seed,
+                          RunRecorder& recorder, TrainingOutcome& outcome) {
+  if (plan.every_steps <= 0 || plan.episodes <= 0) {
+    throw Error(fmt::format("an evaluation needs a positive period and episode count, got {} and {}",
+                            plan.every_steps, plan.episodes));
+  }
+  if (env == nullptr) throw Error("an evaluation plan needs an environment of its own");
+  return {.every = plan.every_steps,
+          .call = [=, &agent, &recorder, &outcome, first = true](const RunTotals& totals) mutable {
+            const std::vector<double> returns = evaluate_greedily(
+                *env, agent, plan.episodes,
+                first ? std::optional(evaluation_seed(seed)) : std::nullopt);
+            first = false;
+            const auto [low, high] = std::minmax_element(returns.begin(), returns.end());
+            const EvaluationRecord record{
+                .total_steps = totals.total_steps,
+                .episodes = totals.episodes,
+                .mean_return = std::accumulate(returns.begin(), returns.end(), 0.0) /
+                               static_cast<double>(returns.size()),
+                .min_return = *low,
+                .max_return = *high};
+            recorder.record(record);
+            outcome.last_evaluation = record;
+            if (!outcome.best_evaluation || record.mean_return > outcome.best_evaluation->mean_return) {
+              outcome.best_evaluation = record;
+            }
+          }};
+}
+
 }  // namespace
 
 TrainingOutcome train_and_record(Env& env, Agent& agent, const TrainingPlan& plan,
                                  std::uint64_t seed, RunRecorder& recorder,
-                                 const TrainingProgress& progress) {
+                                 const TrainingProgress& progress, Env* evaluation_env) {
   TrainingOutcome outcome;
   RunLimits limits{.episodes = plan.episodes, .steps = plan.steps};
   if (plan.solve) limits.stop_when = stop_when_solved(*plan.solve, outcome.solved_episode);
+  const StepHook evaluation =
+      plan.evaluation
+          ? evaluating_every(*plan.evaluation, evaluation_env, agent, seed, recorder, outcome)
+          : StepHook{};
   MovingAverage average(kAverageWindow);
-  outcome.totals = run_training(env, agent, limits, seed, [&](const EpisodeRecord& episode) {
-    recorder.record(episode);
-    average.add(episode.episode_return);
-    if (progress) progress(episode, average.mean());
-  });
+  outcome.totals = run_training(
+      env, agent, limits, seed,
+      [&](const EpisodeRecord& episode) {
+        recorder.record(episode);
+        average.add(episode.episode_return);
+        if (progress) progress(episode, average.mean());
+      },
+      evaluation);
   if (!average.empty()) outcome.mean_return_last20 = average.mean();
   return outcome;
 }
@@ -54,6 +93,18 @@ void add_outcome(nlohmann::json& summary, const TrainingPlan& plan,
   if (plan.solve) {
     summary["solve_rule"] = {{"return", plan.solve->min_return}, {"count", plan.solve->count}};
     summary["solved_episode"] = or_null(outcome.solved_episode);
+  }
+  if (plan.evaluation) {
+    auto fields = [](const std::optional<EvaluationRecord>& record) {
+      if (!record) return nlohmann::json(nullptr);
+      return nlohmann::json{{"total_steps", record->total_steps},
+                            {"episodes", record->episodes},
+                            {"mean_return", record->mean_return}};
+    };
+    summary["evaluation"] = {{"every_steps", plan.evaluation->every_steps},
+                             {"episodes", plan.evaluation->episodes},
+                             {"last", fields(outcome.last_evaluation)},
+                             {"best", fields(outcome.best_evaluation)}};
   }
 }
 

@@ -14,7 +14,7 @@ RunRecorder::RunRecorder(const fs::path& directory, bool overwrite) : directory_
   if (error || !fs::is_directory(directory_)) {
     throw Error(fmt::format("cannot create output directory '{}'", directory_.string()));
   }
-  for (const char* name : {"episodes.csv", "summary.json"}) {
+  for (const char* name : {"episodes.csv", "evaluations.csv", "summary.json"}) {
     if (!overwrite && fs::exists(directory_ / name)) {
       throw Error(
           fmt::format("'{}' already holds a run ({}): choose another --out or pass "
@@ -22,6 +22,8 @@ RunRecorder::RunRecorder(const fs::path& directory, bool overwrite) : directory_
                       directory_.string(), name));
     }
   }
+  // An overwritten run's evaluations must not outlive it.
+  fs::remove(directory_ / "evaluations.csv", error);
   start_episodes(kEpisodesHeader);
 }
 
@@ -61,6 +63,19 @@ void RunRecorder::record(const EpisodeRecord& episode) {
   if (reports_furthest_state) row += fmt::format(",{}", *episode.furthest_state);
   episodes_ << row << '\n' << std::flush;
   check_written();
+}
+
+void RunRecorder::record(const EvaluationRecord& evaluation) {
+  const fs::path path = directory_ / "evaluations.csv";
+  if (!evaluations_.is_open()) {
+    evaluations_.open(path, std::ios::trunc);
+    evaluations_ << kEvaluationsHeader << '\n';
+  }
+  evaluations_ << fmt::format("{},{},{},{},{}\n", evaluation.total_steps, evaluation.episodes,
+                              evaluation.mean_return, evaluation.min_return,
+                              evaluation.max_return)
+               << std::flush;
+  if (!evaluations_) throw Error(fmt::format("writing '{}' failed", path.string()));
 }
 
 void RunRecorder::write_summary(const nlohmann::json& summary) const {

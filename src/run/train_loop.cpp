@@ -7,7 +7,7 @@
 namespace hdrl {
 
 RunTotals run_training(Env& env, Agent& agent, const RunLimits& limits, std::uint64_t seed,
-                       const EpisodeCallback& on_episode) {
+                       const EpisodeCallback& on_episode, const StepHook& every_steps) {
   if (!limits.episodes && !limits.steps) throw Error("a run needs an episode or a step limit");
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -19,6 +19,12 @@ RunTotals run_training(Env& env, Agent& agent, const RunLimits& limits, std::uin
   };
 
   RunTotals totals;
+  auto call_hook_if_due = [&] {
+    if (every_steps.every > 0 && totals.total_steps % every_steps.every == 0) {
+      totals.wall_seconds = seconds_since_start();
+      every_steps.call(totals);
+    }
+  };
   Observation observation = env.reset(seed);
   while (!reached(limits.episodes, totals.episodes) && !reached(limits.steps, totals.total_steps)) {
     agent.on_episode_start();
@@ -39,6 +45,7 @@ RunTotals run_training(Env& env, Agent& agent, const RunLimits& limits, std::uin
       record.furthest_state = result.info.furthest_state;
       done = result.terminated || result.truncated;
       observation = std::move(result.observation);
+      if (!done) call_hook_if_due();
     }
     if (!done) break;  // cut off by the step limit
     agent.on_episode_end();
@@ -46,6 +53,7 @@ RunTotals run_training(Env& env, Agent& agent, const RunLimits& limits, std::uin
     record.total_steps = totals.total_steps;
     record.wall_seconds = seconds_since_start();
     if (on_episode) on_episode(record);
+    call_hook_if_due();  // after the episode's end, so that the totals count it
     if (limits.stop_when && limits.stop_when(record)) break;
     observation = env.reset();
   }

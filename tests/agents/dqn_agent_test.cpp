@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../support/acting_members.hpp"
+#include "../support/greedy_evaluation.hpp"
 #include "hdrl/agents/algorithms.hpp"
 #include "hdrl/error.hpp"
 
@@ -64,6 +65,31 @@ TEST(DdqnAgent, DecaysEpsilonLinearlyOverItsSchedule) {
   EXPECT_NEAR(agent.epsilon(), 0.525, 1e-12);
   feed(agent, 100);
   EXPECT_DOUBLE_EQ(agent.epsilon(), 0.05);
+}
+
+TEST(DqnAgent, EvaluatingGreedilyBetweenStepsLeavesTrainingAsItWas) {
+  for (const char* algorithm : {"ddqn", "bdqn"}) {
+    DqnAgent evaluated(small(algorithm), 4, 3, 5);
+    DqnAgent plain(small(algorithm), 4, 3, 5);
+    const auto with = testing::train_on_script(evaluated, 120, /*evaluate_between=*/true);
+    const auto without = testing::train_on_script(plain, 120, /*evaluate_between=*/false);
+    ASSERT_GT(without.updates, 100) << algorithm;
+    EXPECT_EQ(with, without) << algorithm;
+    EXPECT_EQ(evaluated.member_parameters(0), plain.member_parameters(0)) << algorithm;
+  }
+}
+
+TEST(BdqnAgent, ActsGreedilyByTheMajorityOfItsNetworks) {
+  Config config = small("bdqn");
+  DqnAgent agent(config, 4, 3, 2);
+  std::set<int> chosen;
+  for (int t = 0; t < 40; ++t) {
+    const std::vector<float> observation{0.3F * static_cast<float>(t - 20), 1.0F, -0.5F, 0.2F};
+    const int action = agent.greedy_act(observation);
+    EXPECT_EQ(action, testing::majority_of_members(agent, config.ensemble_size, 3, observation));
+    chosen.insert(action);
+  }
+  EXPECT_GT(chosen.size(), 1U) << "the vote should depend on the observation";
 }
 
 TEST(DdqnAgent, TrainsOnceTheBufferHoldsAMinibatch) {

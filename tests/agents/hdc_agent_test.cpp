@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../support/acting_members.hpp"
+#include "../support/greedy_evaluation.hpp"
 #include "hdrl/agents/algorithms.hpp"
 #include "hdrl/error.hpp"
 
@@ -93,6 +94,36 @@ TEST(HdcAgent, StoresAllOnesMasksWhenMaskProbIsOne) {
   for (int i = 0; i < agent.replay().size(); ++i) {
     for (const auto bit : agent.replay().mask(i)) EXPECT_EQ(bit, 1);
   }
+}
+
+TEST(HdcAgent, EvaluatingGreedilyBetweenStepsLeavesTrainingAsItWas) {
+  for (const char* algorithm : {"qhd", "bqhd"}) {
+    for (const bool pre_encode : {false, true}) {
+      Config config = small(algorithm);
+      config.pre_encode = pre_encode;
+      HdcAgent evaluated(config, 4, 3, 5);
+      HdcAgent plain(config, 4, 3, 5);
+      const auto with = testing::train_on_script(evaluated, 120, /*evaluate_between=*/true);
+      const auto without = testing::train_on_script(plain, 120, /*evaluate_between=*/false);
+      ASSERT_GT(without.updates, 100) << algorithm;
+      EXPECT_EQ(with, without) << algorithm << (pre_encode ? " pre-encoded" : "");
+      EXPECT_EQ(evaluated.ensemble().weights(), plain.ensemble().weights()) << algorithm;
+    }
+  }
+}
+
+TEST(HdcAgent, ActsGreedilyByTheMajorityOfItsSubModels) {
+  Config config = small("bqhd");
+  config.prior_scale = 3.0;  // members that disagree
+  HdcAgent agent(config, 4, 3, 2);
+  std::set<int> chosen;
+  for (int t = 0; t < 40; ++t) {
+    const std::vector<float> observation{0.3F * static_cast<float>(t - 20), 1.0F, -0.5F, 0.2F};
+    const int action = agent.greedy_act(observation);
+    EXPECT_EQ(action, testing::majority_of_members(agent, config.ensemble_size, 3, observation));
+    chosen.insert(action);
+  }
+  EXPECT_GT(chosen.size(), 1U) << "the vote should depend on the observation";
 }
 
 TEST(HdcAgent, TrainsOnceTheBufferHoldsAMinibatch) {

@@ -135,6 +135,28 @@ TEST_F(TrainCommand, RefusesToOverwriteARunUnlessAsked) {
   EXPECT_EQ(run_hdrl(args + " --overwrite").exit_code, 0);
 }
 
+TEST_F(TrainCommand, EvaluatesGreedilyOnTheSideWithoutChangingTraining) {
+  const std::string run = "train --algo bqhd --env CartPole-v1 --steps 600 --seed 3 --set dim=256";
+  ASSERT_EQ(run_hdrl(run + " --out " + out("plain")).exit_code, 0);
+  const auto evaluated =
+      run_hdrl(run + " --eval-every 200 --eval-episodes 2 --out " + out("evaluated"));
+  ASSERT_EQ(evaluated.exit_code, 0) << evaluated.output;
+  EXPECT_THAT(evaluated.output, HasSubstr("greedy evaluation (2 episodes every 200 steps)"));
+  EXPECT_EQ(without_wall_time(read(dir_ / "evaluated" / "episodes.csv")),
+            without_wall_time(read(dir_ / "plain" / "episodes.csv")));
+  const std::string evaluations = read(dir_ / "evaluated" / "evaluations.csv");
+  EXPECT_TRUE(evaluations.starts_with("total_steps,episodes,mean_return,min_return,max_return\n200,"))
+      << evaluations;
+  EXPECT_EQ(std::count(evaluations.begin(), evaluations.end(), '\n'), 4);  // 200, 400, 600
+  const auto summary = nlohmann::json::parse(read(dir_ / "evaluated" / "summary.json"));
+  EXPECT_EQ(summary["evaluation"]["every_steps"], 200);
+  EXPECT_EQ(summary["evaluation"]["last"]["total_steps"], 600);
+  EXPECT_FALSE(fs::exists(dir_ / "plain" / "evaluations.csv"));
+  // The same seed evaluates the same: evaluation is as deterministic as training.
+  ASSERT_EQ(run_hdrl(run + " --eval-every 200 --eval-episodes 2 --out " + out("again")).exit_code, 0);
+  EXPECT_EQ(read(dir_ / "again" / "evaluations.csv"), evaluations);
+}
+
 struct BadInput {
   const char* name;
   const char* arguments;
@@ -203,6 +225,17 @@ INSTANTIATE_TEST_SUITE_P(
             "ObsScaleOfWrongLength",
             "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --set obs_scale=1,2",
             "obs_scale has 2 values but the observation has 4"},
+        BadInput{"EvaluationPeriodZero",
+                 "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --eval-every 0",
+                 "--eval-every must be positive"},
+        BadInput{"EvaluationWithoutEpisodes",
+                 "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --eval-every 5 "
+                 "--eval-episodes 0",
+                 "--eval-episodes must be positive"},
+        BadInput{"EvaluationEpisodesWithoutPeriod",
+                 "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run "
+                 "--eval-episodes 3",
+                 "--eval-episodes requires --eval-every"},
         BadInput{
             "MalformedEnvOpt",
             "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --env-opt novalue",

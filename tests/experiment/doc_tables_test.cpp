@@ -146,6 +146,18 @@ TEST_F(DocTables, FirstReachFindsTheFirstWholeWindowAtTheThresholdAndCountsTheBu
   EXPECT_GT(fs::file_size(dir_ / "reach.png"), 1000U);
 }
 
+TEST_F(DocTables, FirstReachReadsGreedyEvaluationsWhenAsked) {
+  const fs::path trial = dir_ / "experiment" / "trials" / "zoo" / "ddqn" / "CartPole-v1" / "seed-3";
+  fs::create_directories(trial);
+  write_file((trial / "evaluations.csv").lexically_relative(dir_).string(),
+             "total_steps,episodes,mean_return,min_return,max_return\n"
+             "2500,90,120,9,500\n5000,130,480,400,500\n7500,150,500,500,500\n");
+  const auto lines = table("first_reach.py", "--evaluations --threshold CartPole-v1=475");
+  ASSERT_EQ(lines.size(), 3U);
+  EXPECT_THAT(lines[0], HasSubstr("greedy evaluation's mean"));
+  EXPECT_EQ(cells_of(lines[2])[4], "130 (5000)");
+}
+
 TEST_F(DocTables, ScriptsNameWhatIsMissingAndFail) {
   fs::create_directories(dir_ / "experiment");
   const auto usage = script("experiment_table.py", "--by-size");

@@ -128,6 +128,21 @@ TEST_F(ExperimentFile, PutsEachTasksConfigFileIntoItsTrialsArgumentsBeforeTheSet
   EXPECT_EQ(from_sets, from_file);
 }
 
+TEST_F(ExperimentFile, PassesItsEvaluationPlanToEveryTrial) {
+  write_file("evaluated.toml",
+             "algos = [\"ddqn\"]\nenvs = [\"CartPole-v1\"]\nsteps = 900\nseeds = 1\n"
+             "evaluation = { every = 300, episodes = 20 }\n");
+  const std::vector<Trial> trials = load_experiment(dir_, "evaluated", false).trials();
+  ASSERT_EQ(trials.size(), 1U);
+  EXPECT_THAT(trials[0].train_arguments(),
+              ::testing::IsSupersetOf({"--eval-every", "300", "--eval-episodes", "20"}));
+  write_file("half.toml",
+             "algos = [\"ddqn\"]\nenvs = [\"CartPole-v1\"]\nsteps = 900\n"
+             "evaluation = { every = 300 }\n");
+  EXPECT_THAT(testing::error_of([&] { load_experiment(dir_, "half", false); }),
+              HasSubstr("'evaluation' needs 'every' (steps) and 'episodes'"));
+}
+
 TEST_F(ExperimentFile, NamesAVariantsMissingConfigFile) {
   write_file("tuned.toml",
              "algos = [\"ddqn\"]\nenvs = [\"Chain-20\"]\nepisodes = 5\n[[variants]]\n"

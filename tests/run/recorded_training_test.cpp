@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,9 +51,43 @@ class TrainAndRecord : public testing::ScratchDirectoryTest {
     long long episode;
     double mean_return_last20;
   };
+  RunRecorder& recorder() { return recorder_.emplace(out(), true); }
+
   ScriptedEnv env_{2};  // with ScriptedAgent: an episode returns 2 * (1 + its action)
+  ScriptedAgent agent_;
+  std::optional<RunRecorder> recorder_;
   std::vector<Progress> progress_;
 };
+
+TEST_F(TrainAndRecord, RecordsAGreedyEvaluationEveryPeriodOnItsOwnEnvironment) {
+  ScriptedEnv evaluation_env(3);
+  ScriptedAgent agent({1, 1, 1, 1, 1});
+  RunRecorder recorder(out(), true);
+  const TrainingOutcome outcome = train_and_record(
+      env_, agent, {.steps = 10, .evaluation = EvaluationPlan{.every_steps = 4, .episodes = 2}}, 7,
+      recorder, nullptr, &evaluation_env);
+  // Evaluations after steps 4 and 8, two greedy episodes each of 3 steps at 1 a step.
+  EXPECT_EQ(lines_of(read(dir_ / "run" / "evaluations.csv")),
+            (std::vector<std::string>{kEvaluationsHeader, "4,2,3,3,3", "8,4,3,3,3"}));
+  EXPECT_EQ(agent.greedy_acts, 12);
+  EXPECT_EQ(evaluation_env.seeds.front(), std::optional(evaluation_seed(7)));
+  EXPECT_EQ(env_.seeds.front(), std::optional<std::uint64_t>(7));
+  ASSERT_TRUE(outcome.best_evaluation.has_value());
+  EXPECT_EQ(outcome.best_evaluation->total_steps, 4);  // the first of equal means
+  EXPECT_EQ(outcome.last_evaluation->total_steps, 8);
+}
+
+TEST_F(TrainAndRecord, RefusesAnEvaluationPlanThatIsNotPositiveOrHasNoEnvironment) {
+  ScriptedEnv evaluation_env(3);
+  EXPECT_THAT([&] {
+    train_and_record(env_, agent_, {.steps = 10, .evaluation = EvaluationPlan{.every_steps = 0}},
+                     7, recorder(), nullptr, &evaluation_env);
+  }, ThrowsMessage<Error>(HasSubstr("a positive period")));
+  EXPECT_THAT([&] {
+    train_and_record(env_, agent_, {.steps = 10, .evaluation = EvaluationPlan{.every_steps = 5}},
+                     7, recorder(), nullptr, nullptr);
+  }, ThrowsMessage<Error>(HasSubstr("an environment of its own")));
+}
 
 TEST_F(TrainAndRecord, WritesOneRowPerFinishedEpisodeWithTheStepsSoFar) {
   const TrainingOutcome outcome = train({.steps = 7}, {0, 1, 0, 1});

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
 #include <vector>
 
 #include "../support/scripted_run.hpp"
@@ -30,6 +31,28 @@ TEST(RunTraining, RecordsEveryFinishedEpisode) {
   }
   EXPECT_EQ(agent.starts, 4);
   EXPECT_EQ(agent.ends, 4);
+}
+
+TEST(RunTraining, CallsTheStepHookAfterEveryNthStepWithTheTotalsSoFar) {
+  ScriptedEnv env(3);
+  ScriptedAgent agent;
+  std::vector<std::pair<long long, long long>> calls;  // (steps, finished episodes)
+  run_training(env, agent, {.episodes = 4}, 7, nullptr,
+               {.every = 5, .call = [&](const RunTotals& totals) {
+                  calls.emplace_back(totals.total_steps, totals.episodes);
+                  // The agent has observed the step before the hook runs.
+                  EXPECT_EQ(static_cast<long long>(agent.transitions.size()), totals.total_steps);
+                }});
+  // 12 steps in episodes of 3: step 5 is in episode 2, step 10 in episode 4.
+  EXPECT_EQ(calls, (std::vector<std::pair<long long, long long>>{{5, 1}, {10, 3}}));
+  calls.clear();
+  ScriptedAgent second;
+  run_training(env, second, {.episodes = 2}, 7, nullptr,
+               {.every = 3, .call = [&](const RunTotals& totals) {
+                  calls.emplace_back(totals.total_steps, totals.episodes);
+                }});
+  // Steps 3 and 6 end episodes 1 and 2: each call counts the episode it ended.
+  EXPECT_EQ(calls, (std::vector<std::pair<long long, long long>>{{3, 1}, {6, 2}}));
 }
 
 TEST(RunTraining, SeedsOnlyTheFirstReset) {

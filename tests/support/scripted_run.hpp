@@ -53,7 +53,8 @@ class ScriptedEnv final : public Env {
 };
 
 // Plays action_by_episode[e] throughout episode e (action 1 once the script runs out), so that
-// with ScriptedEnv an episode of length L returns L * (1 + its action).
+// with ScriptedEnv an episode of length L returns L * (1 + its action). Its greedy action is
+// always 0 (an evaluation episode of length L returns L), counted apart from training's.
 class ScriptedAgent final : public Agent {
  public:
   explicit ScriptedAgent(std::vector<int> action_by_episode = {})
@@ -64,11 +65,16 @@ class ScriptedAgent final : public Agent {
     const auto episode = static_cast<std::size_t>(starts - 1);
     return episode < action_by_episode_.size() ? action_by_episode_[episode] : 1;
   }
+  int greedy_act(std::span<const float>) override {
+    ++greedy_acts;
+    return 0;
+  }
   void observe(const Transition& transition) override { transitions.push_back(transition); }
   void on_episode_end() override { ++ends; }
 
   int starts = 0;
   int ends = 0;
+  int greedy_acts = 0;
   std::vector<Transition> transitions;  // their observations are not kept: spans of the loop's
 
  private:

@@ -38,7 +38,8 @@ class HdcAgent final : public OffPolicyAgent {
   const PhasorEncoder& encoder() const { return encoder_; }
 
  private:
-  int greedy_action(int member, std::span<const float> observation) override;
+  void member_q_values(int member, std::span<const float> observation,
+                       std::span<float> q) override;
   void on_stored(int slot, const Transition& transition) override;
   void learn() override;
   void sync_target() override { ensemble_.sync_target(); }

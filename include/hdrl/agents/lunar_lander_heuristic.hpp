@@ -21,6 +21,7 @@ class LunarLanderHeuristic final : public Agent {
   int act(std::span<const float> observation) override {
     return lunar_lander_heuristic_action(observation);
   }
+  int greedy_act(std::span<const float> observation) override { return act(observation); }
   void observe(const Transition& /*transition*/) override {}
   void on_episode_end() override {}
 };

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "hdrl/agent.hpp"
 #include "hdrl/agents/step_schedule.hpp"
@@ -20,6 +21,11 @@ class OffPolicyAgent : public Agent {
  public:
   void on_episode_start() final;
   int act(std::span<const float> observation) final;
+  // Each sub-model's greedy action, and the action most of them choose (ties: the lowest): the
+  // ensemble's majority vote, for k = 1 the model's greedy action.
+  int greedy_act(std::span<const float> observation) final;
+  // Sub-model `member`'s greedy action, ties to the lowest action; moves no generator.
+  int member_greedy_action(int member, std::span<const float> observation);
   void observe(const Transition& transition) final;
   void on_episode_end() final;
 
@@ -31,22 +37,26 @@ class OffPolicyAgent : public Agent {
   const ReplayBuffer& replay() const { return replay_; }
 
  protected:
+  // How acting breaks a tie between greedy actions: at random (from the acting generator) lets a
+  // zero model (QHD at the start, or on a sparse task) try every action instead of the first.
+  enum class TieBreak { lowest_action, at_random };
+
   // Throws hdrl::Error for an invalid config or no actions.
   OffPolicyAgent(const Config& config, int observation_size, int action_count, std::uint64_t seed,
-                 MaskDraw mask_draw);
+                 MaskDraw mask_draw, TieBreak acting_ties);
 
   const CommonConfig& common() const { return common_; }
   int observation_size() const { return observation_size_; }
   int action_count() const { return action_count_; }
-  // The acting generator, for a greedy action that breaks ties at random.
-  Pcg64& acting_rng() { return acting_rng_; }
   // batch_size transitions drawn from the replay buffer.
   void sample_minibatch(Minibatch& minibatch) {
     replay_.sample(common_.batch_size, replay_rng_, minibatch);
   }
 
  private:
-  virtual int greedy_action(int member, std::span<const float> observation) = 0;
+  // Sub-model `member`'s Q-values at `observation`, its prior included: one per action, into q.
+  virtual void member_q_values(int member, std::span<const float> observation,
+                               std::span<float> q) = 0;
   // The transition has just been stored in the buffer's `slot`.
   virtual void on_stored(int /*slot*/, const Transition& /*transition*/) {}
   virtual void learn() = 0;
@@ -59,6 +69,10 @@ class OffPolicyAgent : public Agent {
   Pcg64 replay_rng_;  // masks and minibatch sampling
   ReplayBuffer replay_;
   StepSchedule schedule_;
+  TieBreak acting_ties_;
+  // Scratch, kept across steps so that acting allocates nothing.
+  std::vector<float> q_values_;      // one per action
+  std::vector<int> greedy_votes_;    // one per action: greedy_act's count
 };
 
 }  // namespace hdrl

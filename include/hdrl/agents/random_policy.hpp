@@ -18,6 +18,8 @@ class RandomPolicy final : public Agent {
 
   void on_episode_start() override {}
   int act(std::span<const float> observation) override;
+  // Its policy is the random one: evaluating it draws from the same generator.
+  int greedy_act(std::span<const float> observation) override { return act(observation); }
   void observe(const Transition& /*transition*/) override {}
   void on_episode_end() override {}
 

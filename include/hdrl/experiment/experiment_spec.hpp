@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hdrl/run/evaluation.hpp"
 #include "hdrl/run/solve_rule.hpp"
 
 namespace hdrl {
@@ -36,6 +37,7 @@ struct Trial {
   std::optional<long long> episodes;
   std::optional<long long> steps;
   std::optional<SolveRule> solve;
+  std::optional<EvaluationPlan> evaluation{};
 
   // trials/VARIANT/ALGO/ENV/seed-S below the experiment's output directory.
   std::filesystem::path directory() const;
@@ -57,6 +59,8 @@ struct ExperimentSpec {
   int first_seed = 0;
   std::optional<int> jobs;  // the experiment's own default parallelism (timing runs)
   std::optional<SolveRule> solve;
+  // Greedy evaluation during every trial (hdrl train --eval-every, --eval-episodes).
+  std::optional<EvaluationPlan> evaluation{};
   std::vector<Variant> variants;  // never empty: a spec without variants gets "default"
   std::string baseline;           // variant that speed-ups are taken against ("" = none)
   std::string variable;           // what Variant::value is, for axis labels ("" = none)

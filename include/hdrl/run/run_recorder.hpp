@@ -4,7 +4,8 @@
 // finishes (a killed run keeps every episode it finished), and DIR/summary.json at the end,
 // written to a temporary file first so that a reader never sees half of it. episodes.csv has the
 // columns of kEpisodesHeader, and a last column furthest_state when the environment reports one
-// (the first episode tells: until it finishes, the file holds kEpisodesHeader alone).
+// (the first episode tells: until it finishes, the file holds kEpisodesHeader alone). A run
+// that evaluates its policy writes DIR/evaluations.csv as well, a row per evaluation.
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <string>
 #include <string_view>
 
+#include "hdrl/run/evaluation.hpp"
 #include "hdrl/run/train_loop.hpp"
 
 namespace hdrl {
@@ -25,6 +27,8 @@ class RunRecorder {
   // Throws hdrl::Error if the episode reports furthest_state and the first did not, or the
   // other way round, or if the file cannot be written.
   void record(const EpisodeRecord& episode);
+  // Throws hdrl::Error if the file cannot be written.
+  void record(const EvaluationRecord& evaluation);
   void write_summary(const nlohmann::json& summary) const;
 
   const std::filesystem::path& directory() const { return directory_; }
@@ -35,6 +39,7 @@ class RunRecorder {
 
   std::filesystem::path directory_;
   std::ofstream episodes_;
+  std::ofstream evaluations_;  // opened by the first evaluation
   std::optional<bool> furthest_state_column_;  // decided by the first episode
 };
 
@@ -45,5 +50,7 @@ nlohmann::json run_summary(const std::string& who_key, const std::string& who,
 
 inline constexpr const char* kEpisodesHeader = "episode,return,length,total_steps,wall_seconds";
 inline constexpr const char* kFurthestStateColumn = "furthest_state";
+inline constexpr const char* kEvaluationsHeader =
+    "total_steps,episodes,mean_return,min_return,max_return";
 
 }  // namespace hdrl

@@ -44,9 +44,16 @@ struct RunTotals {
 
 using EpisodeCallback = std::function<void(const EpisodeRecord&)>;
 
+// Called after every `every`-th environment step (the agent has observed it, and an episode
+// that it ended has ended) with the run's totals so far: e.g. to evaluate the policy. 0: never.
+struct StepHook {
+  long long every = 0;
+  std::function<void(const RunTotals&)> call{};
+};
+
 // The first reset uses the seed (as Gymnasium's reset(seed=seed)); later resets continue the
-// environment's generator.
+// environment's generator. Wall time includes the hook's.
 RunTotals run_training(Env& env, Agent& agent, const RunLimits& limits, std::uint64_t seed,
-                       const EpisodeCallback& on_episode);
+                       const EpisodeCallback& on_episode, const StepHook& every_steps = {});
 
 }  // namespace hdrl

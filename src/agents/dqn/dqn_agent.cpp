@@ -186,7 +186,8 @@ struct DqnAgent::Networks {
 };
 
 DqnAgent::DqnAgent(const Config& config, int observation_size, int action_count, std::uint64_t seed)
-    : OffPolicyAgent(config, observation_size, action_count, seed, MaskDraw::per_transition),
+    : OffPolicyAgent(config, observation_size, action_count, seed, MaskDraw::per_transition,
+                     TieBreak::lowest_action),
       max_grad_norm_(config.max_grad_norm) {
   // Process-wide: every algorithm is measured on config.threads cores (1 by default).
   torch::set_num_threads(config.threads);
@@ -201,13 +202,15 @@ DqnAgent::DqnAgent(const Config& config, int observation_size, int action_count,
 
 DqnAgent::~DqnAgent() = default;
 
-int DqnAgent::greedy_action(int member, std::span<const float> observation) {
+void DqnAgent::member_q_values(int member, std::span<const float> observation,
+                               std::span<float> q) {
   torch::NoGradGuard no_grad;
   const torch::Tensor x = view_of(observation.data(), {1, observation_size()});
-  const torch::Tensor& q = networks_->online.forward_member(member, x);
-  if (networks_->prior) q.add_(networks_->prior->forward_member(member, x), common().prior_scale);
-  const float* values = q.data_ptr<float>();
-  return static_cast<int>(std::max_element(values, values + action_count()) - values);
+  const torch::Tensor& values = networks_->online.forward_member(member, x);
+  if (networks_->prior) {
+    values.add_(networks_->prior->forward_member(member, x), common().prior_scale);
+  }
+  std::copy_n(values.data_ptr<float>(), action_count(), q.begin());
 }
 
 void DqnAgent::sync_target() { networks_->target.copy_from(networks_->online); }

@@ -41,7 +41,8 @@ class DqnAgent final : public OffPolicyAgent {
  private:
   struct Networks;
 
-  int greedy_action(int member, std::span<const float> observation) override;
+  void member_q_values(int member, std::span<const float> observation,
+                       std::span<float> q) override;
   void learn() override;
   void sync_target() override;
 
