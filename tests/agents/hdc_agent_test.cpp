@@ -116,14 +116,9 @@ TEST(HdcAgent, ActsGreedilyByTheMajorityOfItsSubModels) {
   Config config = small("bqhd");
   config.prior_scale = 3.0;  // members that disagree
   HdcAgent agent(config, 4, 3, 2);
-  std::set<int> chosen;
-  for (int t = 0; t < 40; ++t) {
-    const std::vector<float> observation{0.3F * static_cast<float>(t - 20), 1.0F, -0.5F, 0.2F};
-    const int action = agent.greedy_act(observation);
-    EXPECT_EQ(action, testing::majority_of_members(agent, config.ensemble_size, 3, observation));
-    chosen.insert(action);
-  }
-  EXPECT_GT(chosen.size(), 1U) << "the vote should depend on the observation";
+  const auto check = testing::check_majority_vote(agent, config.ensemble_size, 3);
+  EXPECT_EQ(check.mismatches, 0);
+  EXPECT_GT(check.actions_chosen, 1U) << "the vote should depend on the observation";
 }
 
 TEST(HdcAgent, TrainsOnceTheBufferHoldsAMinibatch) {

@@ -4,6 +4,7 @@
 // ensemble the members' majority vote. Both agent families are checked with these.
 
 #include <cmath>
+#include <set>
 #include <vector>
 
 #include "hdrl/agents/off_policy_agent.hpp"
@@ -44,18 +45,34 @@ inline TrainingTrace train_on_script(OffPolicyAgent& agent, int steps, bool eval
   return trace;
 }
 
-// The action most members choose greedily, ties to the lowest: what greedy_act must return.
-inline int majority_of_members(OffPolicyAgent& agent, int members, int actions,
-                               const std::vector<float>& observation) {
-  std::vector<int> votes(static_cast<std::size_t>(actions), 0);
-  for (int member = 0; member < members; ++member) {
-    ++votes[static_cast<std::size_t>(agent.member_greedy_action(member, observation))];
+// greedy_act against the members' majority (ties to the lowest action) over 40 observations
+// spread wide: how often they differed, and how many actions the vote chose.
+struct VoteCheck {
+  int mismatches = 0;
+  std::size_t actions_chosen = 0;
+};
+
+inline VoteCheck check_majority_vote(OffPolicyAgent& agent, int members, int actions) {
+  VoteCheck check;
+  std::set<int> chosen;
+  for (int t = 0; t < 40; ++t) {
+    const std::vector<float> observation{0.3F * static_cast<float>(t - 20), 1.0F, -0.5F, 0.2F};
+    std::vector<int> votes(static_cast<std::size_t>(actions), 0);
+    for (int member = 0; member < members; ++member) {
+      ++votes[static_cast<std::size_t>(agent.member_greedy_action(member, observation))];
+    }
+    int majority = 0;
+    for (int a = 1; a < actions; ++a) {
+      if (votes[static_cast<std::size_t>(a)] > votes[static_cast<std::size_t>(majority)]) {
+        majority = a;
+      }
+    }
+    const int action = agent.greedy_act(observation);
+    check.mismatches += action == majority ? 0 : 1;
+    chosen.insert(action);
   }
-  int best = 0;
-  for (int a = 1; a < actions; ++a) {
-    if (votes[static_cast<std::size_t>(a)] > votes[static_cast<std::size_t>(best)]) best = a;
-  }
-  return best;
+  check.actions_chosen = chosen.size();
+  return check;
 }
 
 }  // namespace hdrl::testing
