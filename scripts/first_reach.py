@@ -4,7 +4,8 @@ threshold: the first episode whose 20-episode average return (over 20 whole epis
 kAverageWindow) is at least the environment's threshold, and the environment steps taken by
 then. Prints a Markdown table, one row per variant, algorithm and environment: each seed's
 "episode (steps)" or "never", how many seeds reached it (within --within's steps, where
-given), and the median steps of those that did. --plot draws the same as one panel per
+given; a seed that never did shows its best, within the budget), and the median steps of
+those that did. --plot draws the same as one panel per
 environment: each seed's steps as a dot, the median as a bar, a seed that never reached it as
 a cross at the right-hand edge. --evaluations reads the trials' greedy evaluations
 (evaluations.csv, `hdrl train --eval-every`) instead: the first evaluation whose mean return
@@ -36,22 +37,29 @@ def pairs(texts, what):
     return values
 
 
-def first_reach(rows, threshold):
-    """(episode, total steps) of the first full window averaging >= threshold, or None."""
+def training_points(rows):
+    """(episode, total steps, 20-episode average) at the end of every full window."""
     returns = [float(row["return"]) for row in rows]
-    for end in range(AVERAGE_WINDOW, len(returns) + 1):
-        if sum(returns[end - AVERAGE_WINDOW:end]) / AVERAGE_WINDOW >= threshold:
-            row = rows[end - 1]
-            return int(row["episode"]), int(row["total_steps"])
-    return None
+    return [(int(rows[end - 1]["episode"]), int(rows[end - 1]["total_steps"]),
+             sum(returns[end - AVERAGE_WINDOW:end]) / AVERAGE_WINDOW)
+            for end in range(AVERAGE_WINDOW, len(returns) + 1)]
 
 
-def first_evaluation_reach(rows, threshold):
-    """(training episodes, total steps) of the first evaluation averaging >= threshold, or None."""
-    for row in rows:
-        if float(row["mean_return"]) >= threshold:
-            return int(row["episodes"]), int(row["total_steps"])
-    return None
+def evaluation_points(rows):
+    """(training episodes, total steps, mean greedy return) of every evaluation."""
+    return [(int(row["episodes"]), int(row["total_steps"]), float(row["mean_return"]))
+            for row in rows]
+
+
+def first_reach(points, threshold):
+    """(episode, steps) of the first point at or above the threshold, or None."""
+    return next(((episode, steps) for episode, steps, value in points if value >= threshold), None)
+
+
+def cell(hit, best):
+    if hit:
+        return f"{hit[0]} ({hit[1]})"
+    return "never" if best is None else f"never (best {best:.0f})"
 
 
 def main():
@@ -65,8 +73,8 @@ def main():
     thresholds = pairs(args.threshold, "threshold")
     budgets = pairs(args.within, "within")
 
-    name, reach = (("evaluations.csv", first_evaluation_reach) if args.evaluations
-                   else ("episodes.csv", first_reach))
+    name, points_of = (("evaluations.csv", evaluation_points) if args.evaluations
+                       else ("episodes.csv", training_points))
     groups = {}
     for results_file in sorted((args.directory / "trials").glob(f"*/*/*/seed-*/{name}")):
         variant, algo, env, seed = results_file.parts[-5:-1]
@@ -74,9 +82,12 @@ def main():
             continue
         with results_file.open() as f:
             rows = list(csv.DictReader(f))
+        points = points_of(rows)
+        budget = budgets.get(env)
+        within = [value for _, steps, value in points if budget is None or steps <= budget]
         groups.setdefault((variant, algo, env), []).append(
-            (int(seed.removeprefix("seed-")), reach(rows, thresholds[env]),
-             int(rows[-1]["total_steps"]) if rows else 0))
+            (int(seed.removeprefix("seed-")), first_reach(points, thresholds[env]),
+             int(rows[-1]["total_steps"]) if rows else 0, max(within, default=None)))
     if not groups:
         raise SystemExit(f"no {name} under {args.directory / 'trials'} of the "
                          f"environments {', '.join(thresholds)}")
@@ -88,8 +99,9 @@ def main():
     for (variant, algo, env), trials in groups.items():
         trials.sort()
         budget = budgets.get(env)
-        reached = [hit[1] for _, hit, _ in trials if hit and (budget is None or hit[1] <= budget)]
-        per_seed = ", ".join(f"{hit[0]} ({hit[1]})" if hit else "never" for _, hit, _ in trials)
+        reached = [hit[1] for _, hit, _, _ in trials
+                   if hit and (budget is None or hit[1] <= budget)]
+        per_seed = ", ".join(cell(hit, best) for _, hit, _, best in trials)
         count = f"{len(reached)} of {len(trials)}"
         if budget is not None:
             count += f" within {budget:g} steps"
@@ -113,13 +125,13 @@ def plot(groups, thresholds, measure, path):
         rows = [(f"{algo.upper()} {variant}", trials)
                 for (variant, algo, group_env), trials in groups.items() if group_env == env]
         # The longest run's steps: a seed that never reached the threshold ran at most that long.
-        edge = max(steps_run for _, trials in rows for _, _, steps_run in trials)
+        edge = max(steps_run for _, trials in rows for _, _, steps_run, _ in trials)
         for y, (name, trials) in enumerate(rows):
-            steps = [hit[1] for _, hit, _ in trials if hit]
+            steps = [hit[1] for _, hit, _, _ in trials if hit]
             if steps:
                 ax.barh(y, statistics.median(steps), color="tab:blue", alpha=0.3)
                 ax.plot(steps, [y] * len(steps), "o", color="tab:blue")
-            never = sum(1 for _, hit, _ in trials if not hit)
+            never = sum(1 for _, hit, _, _ in trials if not hit)
             if never:
                 ax.plot([edge], [y], "x", color="tab:red", markersize=9)
                 ax.annotate(f"{never} never", (edge, y), textcoords="offset points",

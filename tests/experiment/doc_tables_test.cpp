@@ -141,6 +141,8 @@ TEST_F(DocTables, FirstReachFindsTheFirstWholeWindowAtTheThresholdAndCountsTheBu
   const auto generous = table(
       "first_reach.py", fmt::format("--threshold Chain-10=5 --plot '{}'", (dir_ / "reach.png").string()));
   ASSERT_EQ(generous.size(), 3U);
+  // Without a budget, the seed that never reached it shows its best 20-episode average.
+  EXPECT_EQ(cells_of(generous[2])[4], "20 (140), never (best 0)");
   EXPECT_EQ(cells_of(generous[2])[5], "1 of 2");
   EXPECT_EQ(cells_of(generous[2])[6], "140");
   EXPECT_GT(fs::file_size(dir_ / "reach.png"), 1000U);
