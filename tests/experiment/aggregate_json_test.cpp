@@ -52,8 +52,9 @@ TEST(AggregateJson, KeepsAnUndefinedDeviationUndefined) {
 TEST(AggregateJson, WritesBackTheCommittedChainResultsByteForByte) {
   const fs::path file = kResults / "chain" / "aggregate.json";
   const Aggregate aggregate = read_aggregate(file);
-  // Six algorithms at ten lengths, each either aggregated or named as left out.
-  EXPECT_EQ(aggregate.groups.size() + aggregate.left_out.size(), 60U);
+  // Six algorithms and the zoo variant's two at ten lengths, each either aggregated or named as
+  // left out.
+  EXPECT_EQ(aggregate.groups.size() + aggregate.left_out.size(), (6U + 2U) * 10U);
   EXPECT_EQ(to_json(aggregate).dump(2) + "\n", text_of(file));
 }
 
