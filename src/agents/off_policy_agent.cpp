@@ -59,7 +59,6 @@ int OffPolicyAgent::member_greedy_action(int member, std::span<const float> obse
 
 int OffPolicyAgent::greedy_act(std::span<const float> observation) {
   require_observation(observation, observation_size_);
-  if (common_.ensemble_size == 1) return member_greedy_action(0, observation);
   std::fill(greedy_votes_.begin(), greedy_votes_.end(), 0);
   for (int member = 0; member < common_.ensemble_size; ++member) {
     ++greedy_votes_[static_cast<std::size_t>(member_greedy_action(member, observation))];

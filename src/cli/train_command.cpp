@@ -67,14 +67,12 @@ void report_task_defaults(const TrainArgs& args) {
 // The plan the arguments ask for, checked here so that a bad value is named by its flag.
 TrainingPlan build_plan(const TrainArgs& args) {
   for (const auto& [name, value] :
-       {std::pair{"--episodes", args.episodes}, {"--steps", args.steps}}) {
+       {std::pair{"--episodes", args.episodes}, {"--steps", args.steps},
+        {"--eval-every", args.eval_every}}) {
     if (value && *value <= 0) throw Error(fmt::format("{} must be positive, got {}", name, *value));
   }
   TrainingPlan plan{.episodes = args.episodes, .steps = args.steps};
   if (args.eval_every) {
-    if (*args.eval_every <= 0) {
-      throw Error(fmt::format("--eval-every must be positive, got {}", *args.eval_every));
-    }
     if (args.eval_episodes <= 0) {
       throw Error(fmt::format("--eval-episodes must be positive, got {}", args.eval_episodes));
     }

@@ -342,8 +342,12 @@ void apply_assignment(Config& config, std::string_view assignment) {
   set_key(config, trim(assignment.substr(0, equals)), assignment.substr(equals + 1));
 }
 
-void apply_toml_text(Config& config, std::string_view text, std::string_view source_name,
-                     const TomlTables& tables) {
+namespace {
+
+// Applies the top-level keys of `text`, then those of its table tables.selected; checks every
+// other table. Returns the names of the keys it set, each once.
+std::set<std::string> apply_toml(Config& config, std::string_view text,
+                                 std::string_view source_name, const TomlTables& tables) {
   toml::table table;
   try {
     table = toml::parse(text, source_name);
@@ -352,6 +356,7 @@ void apply_toml_text(Config& config, std::string_view text, std::string_view sou
     throw Error(fmt::format("{}:{}:{}: malformed TOML: {}", source_name, where.begin.line,
                             where.begin.column, e.description()));
   }
+  std::set<std::string> names;
   const toml::table* selected = nullptr;
   for (const auto& [name, node] : table) {
     if (const auto* section = node.as_table()) {
@@ -367,23 +372,25 @@ void apply_toml_text(Config& config, std::string_view text, std::string_view sou
       continue;
     }
     set_from_toml(config, find_key(name.str()), node);
+    names.insert(std::string(name.str()));
   }
-  if (selected == nullptr) return;
-  for (const auto& [key, value] : *selected) set_from_toml(config, find_key(key.str()), value);
+  if (selected == nullptr) return names;
+  for (const auto& [key, value] : *selected) {
+    set_from_toml(config, find_key(key.str()), value);
+    names.insert(std::string(key.str()));
+  }
+  return names;
 }
 
-void apply_toml_file(Config& config, const std::filesystem::path& path, const TomlTables& tables) {
+std::string read_config_file(const std::filesystem::path& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) {
     throw Error(fmt::format("config file '{}' does not exist or is not a file", path.string()));
   }
   std::ifstream input(path);
   if (!input) throw Error(fmt::format("cannot read config file '{}'", path.string()));
-  const std::string text((std::istreambuf_iterator<char>(input)), std::istreambuf_iterator<char>());
-  apply_toml_text(config, text, path.string(), tables);
+  return {std::istreambuf_iterator<char>(input), std::istreambuf_iterator<char>()};
 }
-
-namespace {
 
 // A key's value in to_json's form, as set_key reads it back.
 std::string assignment_text(const nlohmann::json& value) {
@@ -396,19 +403,20 @@ std::string assignment_text(const nlohmann::json& value) {
 
 }  // namespace
 
+void apply_toml_text(Config& config, std::string_view text, std::string_view source_name,
+                     const TomlTables& tables) {
+  apply_toml(config, text, source_name, tables);
+}
+
+void apply_toml_file(Config& config, const std::filesystem::path& path, const TomlTables& tables) {
+  apply_toml(config, read_config_file(path), path.string(), tables);
+}
+
 std::vector<std::string> toml_file_as_assignments(const std::filesystem::path& path,
                                                   const TomlTables& tables) {
   Config config;
-  apply_toml_file(config, path, tables);
-  const toml::table table = toml::parse_file(path.string());
-  std::set<std::string> names;
-  for (const auto& [name, node] : table) {
-    if (!node.is_table()) {
-      names.insert(std::string(name.str()));
-    } else if (name.str() == tables.selected) {
-      for (const auto& [key, value] : *node.as_table()) names.insert(std::string(key.str()));
-    }
-  }
+  const std::set<std::string> names =
+      apply_toml(config, read_config_file(path), path.string(), tables);
   const nlohmann::json values = to_json(config);
   std::vector<std::string> assignments;
   for (const auto& name : names) {
