@@ -5,6 +5,7 @@
 #include <span>
 
 #include "hdrl/env.hpp"
+#include "hdrl/serialization.hpp"
 
 namespace hdrl {
 
@@ -30,6 +31,13 @@ class Agent {
   // Stores the transition and trains when the schedule says so.
   virtual void observe(const Transition& transition) = 0;
   virtual void on_episode_end() = 0;
+
+  // Everything that decides the agent's future: models, replay, generators, counters. An agent
+  // made with the same config, sizes and seed and then loaded acts and learns from there as the
+  // saved one would have. load throws hdrl::Error naming the field for state of another shape;
+  // the agent is then half-loaded and must be discarded.
+  virtual void save(ByteWriter& out) const = 0;
+  virtual void load(ByteReader& in) = 0;
 };
 
 }  // namespace hdrl

@@ -9,6 +9,8 @@
 #include <span>
 #include <vector>
 
+#include "hdrl/serialization.hpp"
+
 namespace hdrl {
 
 // 128-bit arithmetic is a GCC/Clang extension on 64-bit targets (x86-64 and aarch64 alike).
@@ -54,7 +56,13 @@ class Pcg64 {
   static constexpr result_type max() { return std::numeric_limits<result_type>::max(); }
   result_type operator()() { return next_u64(); }
 
+  // The whole state, so that a loaded generator continues the saved one's sequence.
+  void save(ByteWriter& out) const;
+  static Pcg64 load(ByteReader& in);
+  bool operator==(const Pcg64&) const = default;
+
  private:
+  Pcg64() = default;
   void step();
 
   Uint128 state_ = 0;

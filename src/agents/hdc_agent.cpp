@@ -109,4 +109,18 @@ void HdcAgent::learn() {
   update_ensemble(encoded);
 }
 
+void HdcAgent::save_model(ByteWriter& out) const {
+  init_rng_.save(out);
+  encoder_.save(out);
+  ensemble_.save(out);
+  features_.save(out);
+}
+
+void HdcAgent::load_model(ByteReader& in) {
+  init_rng_ = Pcg64::load(in);
+  encoder_.load(in);
+  ensemble_.load(in);
+  features_.load(in);
+}
+
 }  // namespace hdrl

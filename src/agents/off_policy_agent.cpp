@@ -53,8 +53,7 @@ int OffPolicyAgent::act(std::span<const float> observation) {
 
 int OffPolicyAgent::member_greedy_action(int member, std::span<const float> observation) {
   member_q_values(member, observation, q_values_);
-  return static_cast<int>(std::max_element(q_values_.begin(), q_values_.end()) -
-                          q_values_.begin());
+  return static_cast<int>(std::max_element(q_values_.begin(), q_values_.end()) - q_values_.begin());
 }
 
 int OffPolicyAgent::greedy_act(std::span<const float> observation) {
@@ -87,6 +86,39 @@ void OffPolicyAgent::observe(const Transition& transition) {
 
 void OffPolicyAgent::on_episode_end() {
   if (schedule_.count_episode()) sync_target();
+}
+
+void OffPolicyAgent::save(ByteWriter& out) const {
+  const ScheduleState& state = schedule_.state();
+  out.put(observation_size_);
+  out.put(action_count_);
+  out.put(state.steps);
+  out.put(state.episodes);
+  out.put(state.updates);
+  out.put(state.acting_member);
+  acting_rng_.save(out);
+  replay_rng_.save(out);
+  replay_.save(out);
+  save_model(out);
+}
+
+void OffPolicyAgent::load(ByteReader& in) {
+  in.expect(observation_size_, "agent observation size");
+  in.expect(action_count_, "agent action count");
+  ScheduleState state;
+  state.steps = in.get<long long>("schedule steps");
+  state.episodes = in.get<long long>("schedule episodes");
+  state.updates = in.get<long long>("schedule updates");
+  state.acting_member = in.get<int>("acting member");
+  try {
+    schedule_.restore(state);
+  } catch (const Error& error) {
+    in.fail(error.what());
+  }
+  acting_rng_ = Pcg64::load(in);
+  replay_rng_ = Pcg64::load(in);
+  replay_.load(in);
+  load_model(in);
 }
 
 }  // namespace hdrl

@@ -1,5 +1,9 @@
 #include "hdrl/agents/step_schedule.hpp"
 
+#include <fmt/format.h>
+
+#include "hdrl/error.hpp"
+
 namespace hdrl {
 
 void StepSchedule::draw_acting_member(Pcg64& acting_rng) {
@@ -35,6 +39,16 @@ bool StepSchedule::count_episode() {
   ++state_.episodes;
   return config_.target_sync_unit == SyncUnit::episodes &&
          state_.episodes % config_.target_sync == 0;
+}
+
+void StepSchedule::restore(const ScheduleState& state) {
+  if (state.steps < 0 || state.episodes < 0 || state.updates < 0 || state.acting_member < 0 ||
+      state.acting_member >= config_.ensemble_size) {
+    throw Error(fmt::format(
+        "schedule state (steps {}, episodes {}, updates {}, acting member {} of {}) is impossible",
+        state.steps, state.episodes, state.updates, state.acting_member, config_.ensemble_size));
+  }
+  state_ = state;
 }
 
 }  // namespace hdrl

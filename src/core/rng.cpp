@@ -77,8 +77,7 @@ std::vector<std::uint64_t> SeedSequence::generate_state64(std::size_t n_words) c
 Pcg64::Pcg64(const SeedSequence& seed_sequence) {
   const auto words = seed_sequence.generate_state64(4);
   const Uint128 initial_state = (static_cast<Uint128>(words[0]) << 64) | words[1];
-  const Uint128 initial_sequence =
-      (static_cast<Uint128>(words[2]) << 64) | words[3];
+  const Uint128 initial_sequence = (static_cast<Uint128>(words[2]) << 64) | words[3];
   increment_ = (initial_sequence << 1) | 1U;
   state_ = 0;
   step();
@@ -90,6 +89,29 @@ Pcg64 Pcg64::for_stream(std::uint64_t seed, std::uint32_t stream) {
   const std::array words{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
                          stream};
   return Pcg64(SeedSequence(words));
+}
+
+void Pcg64::save(ByteWriter& out) const {
+  for (const Uint128 word : {state_, increment_}) {
+    out.put(static_cast<std::uint64_t>(word >> 64));
+    out.put(static_cast<std::uint64_t>(word));
+  }
+  out.put_bool(has_u32_);
+  out.put(buffered_u32_);
+}
+
+Pcg64 Pcg64::load(ByteReader& in) {
+  auto get_u128 = [&in](std::string_view field) {
+    const auto high = in.get<std::uint64_t>(field);
+    return (static_cast<Uint128>(high) << 64) | in.get<std::uint64_t>(field);
+  };
+  Pcg64 generator;
+  generator.state_ = get_u128("generator state");
+  generator.increment_ = get_u128("generator increment");
+  if ((generator.increment_ & 1U) == 0) in.fail("a generator's increment is even (PCG64's is odd)");
+  generator.has_u32_ = in.get_bool("generator buffer flag");
+  generator.buffered_u32_ = in.get<std::uint32_t>("generator buffer");
+  return generator;
 }
 
 void Pcg64::step() { state_ = state_ * kPcgMultiplier + increment_; }
@@ -135,8 +157,8 @@ std::int64_t Pcg64::integers(std::int64_t low, std::int64_t high) {
     return low + static_cast<std::int64_t>(product >> 32);
   }
   // Ranges beyond 32 bits (not used by the environments): rejection on 64-bit words.
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % range;
+  const std::uint64_t limit =
+      std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % range;
   std::uint64_t draw = next_u64();
   while (draw >= limit) draw = next_u64();
   return low + static_cast<std::int64_t>(draw % range);

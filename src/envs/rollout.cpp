@@ -11,6 +11,7 @@
 #include "checks.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"
+#include "hdrl/json_line.hpp"
 
 namespace hdrl {
 namespace {
@@ -47,19 +48,6 @@ void append_array(std::string& out, const std::vector<Number>& values) {
 }
 
 void append_bool(std::string& out, bool value) { out += value ? "true" : "false"; }
-
-json parse_line(const std::string& line) {
-  try {
-    return json::parse(line);
-  } catch (const json::parse_error& e) {
-    // nlohmann prefixes its messages with "[json.exception.parse_error.101] ".
-    const std::string_view message = e.what();
-    const auto bracket = message.find("] ");
-    throw Error(fmt::format("malformed JSON: {}", bracket == std::string_view::npos
-                                                      ? message
-                                                      : message.substr(bracket + 2)));
-  }
-}
 
 std::uint64_t read_seed(const json& episode) {
   const auto seed = episode.find("seed");
@@ -165,7 +153,7 @@ void run_rollout(const std::string& env_name, const EnvOptions& options, std::is
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::string result;
     try {
-      result = roll_out(*env, env_name, parse_line(line));
+      result = roll_out(*env, env_name, parse_json_line(line));
     } catch (const Error& e) {
       throw Error(fmt::format("line {}: {}", line_number, e.what()));
     }

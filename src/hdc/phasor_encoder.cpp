@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "hdrl/error.hpp"
+#include "hdrl/hdc/matrix_io.hpp"
 
 namespace hdrl {
 
@@ -71,6 +72,16 @@ void PhasorEncoder::scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states
     const auto nonzero = std::find_if(row.begin(), row.end(), [](float v) { return v != 0.0F; });
     if (nonzero != row.end()) phases_.row(b) = *nonzero * theta_.row(nonzero - row.begin());
   }
+}
+
+void PhasorEncoder::save(ByteWriter& out) const {
+  put_matrix(out, theta_);
+  put_matrix(out, bias_);
+}
+
+void PhasorEncoder::load(ByteReader& in) {
+  get_matrix_into(in, theta_, "encoder Theta");
+  get_matrix_into(in, bias_, "encoder phase offsets");
 }
 
 }  // namespace hdrl

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "hdrl/error.hpp"
+#include "hdrl/hdc/matrix_io.hpp"
 
 namespace hdrl {
 
@@ -112,5 +113,17 @@ void StackedEnsemble::update_rows(RowsView weights, ConstRowsView target, Eigen:
 }
 
 void StackedEnsemble::sync_target() { target_weights_ = weights_; }
+
+void StackedEnsemble::save(ByteWriter& out) const {
+  put_matrix(out, prior_);
+  put_matrix(out, weights_);
+  put_matrix(out, target_weights_);
+}
+
+void StackedEnsemble::load(ByteReader& in) {
+  get_matrix_into(in, prior_, "model prior");
+  get_matrix_into(in, weights_, "model weights");
+  get_matrix_into(in, target_weights_, "target model weights");
+}
 
 }  // namespace hdrl

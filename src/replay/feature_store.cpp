@@ -60,4 +60,23 @@ void FeatureStore::gather(std::span<const int> slots, RowMatrix& out) const {
   }
 }
 
+void FeatureStore::save(ByteWriter& out) const {
+  out.put(capacity_);
+  out.put(width_);
+  out.put(filled_);
+  out.put_array(std::span<const float>(values_));
+}
+
+void FeatureStore::load(ByteReader& in) {
+  in.expect(capacity_, "feature store capacity");
+  in.expect(width_, "feature store width");
+  const auto filled = in.get<int>("feature store slots");
+  if (filled < 0 || filled > capacity_) {
+    in.fail(fmt::format("feature store holds {} slots of {}", filled, capacity_));
+  }
+  values_.resize(static_cast<std::size_t>(filled) * 2 * static_cast<std::size_t>(width_));
+  in.get_array_into(std::span<float>(values_), "feature store values");
+  filled_ = filled;
+}
+
 }  // namespace hdrl

@@ -112,4 +112,61 @@ std::span<const std::uint8_t> ReplayBuffer::mask(int i) const {
                                                        members);
 }
 
+void ReplayBuffer::save(ByteWriter& out) const {
+  out.put(capacity_);
+  out.put(observation_size_);
+  out.put(members_);
+  out.put(next_);
+  out.put(size_);
+  const auto stored = static_cast<std::size_t>(size_);
+  const auto values = stored * static_cast<std::size_t>(observation_size_);
+  out.put_array(std::span<const float>(states_.data(), values));
+  out.put_array(std::span<const float>(next_states_.data(), values));
+  out.put_array(std::span<const int>(actions_).first(stored));
+  out.put_array(std::span<const float>(rewards_).first(stored));
+  out.put_array(std::span<const std::uint8_t>(terminated_).first(stored));
+  out.put_array(
+      std::span<const std::uint8_t>(masks_).first(stored * static_cast<std::size_t>(members_)));
+  out.put_array(std::span<const std::uint8_t>(episode_mask_));
+  out.put_bool(episode_mask_drawn_);
+}
+
+void ReplayBuffer::load(ByteReader& in) {
+  in.expect(capacity_, "replay capacity");
+  in.expect(observation_size_, "replay observation size");
+  in.expect(members_, "replay member count");
+  const auto next = in.get<int>("replay position");
+  const auto size = in.get<int>("replay size");
+  if (size < 0 || size > capacity_ || next < 0 || next >= capacity_ ||
+      (size < capacity_ && next != size)) {
+    in.fail(fmt::format("replay position {} and size {} do not fit a buffer of {}", next, size,
+                        capacity_));
+  }
+  const auto stored = static_cast<std::size_t>(size);
+  const auto values = stored * static_cast<std::size_t>(observation_size_);
+  in.get_array_into(std::span<float>(states_.data(), values), "replay states");
+  in.get_array_into(std::span<float>(next_states_.data(), values), "replay next states");
+  in.get_array_into(std::span<int>(actions_).first(stored), "replay actions");
+  in.get_array_into(std::span<float>(rewards_).first(stored), "replay rewards");
+  in.get_array_into(std::span<std::uint8_t>(terminated_).first(stored), "replay terminal flags");
+  in.get_array_into(
+      std::span<std::uint8_t>(masks_).first(stored * static_cast<std::size_t>(members_)),
+      "replay masks");
+  in.get_array_into(std::span<std::uint8_t>(episode_mask_), "replay episode mask");
+  episode_mask_drawn_ = in.get_bool("replay episode mask flag");
+  for (const auto& flags :
+       {std::span<const std::uint8_t>(terminated_).first(stored),
+        std::span<const std::uint8_t>(masks_), std::span<const std::uint8_t>(episode_mask_)}) {
+    if (std::any_of(flags.begin(), flags.end(), [](std::uint8_t bit) { return bit > 1; })) {
+      in.fail("a replay flag or mask bit is neither 0 nor 1");
+    }
+  }
+  if (std::any_of(actions_.begin(), actions_.begin() + size,
+                  [](int action) { return action < 0; })) {
+    in.fail("a replay action is negative");
+  }
+  next_ = next;
+  size_ = size;
+}
+
 }  // namespace hdrl

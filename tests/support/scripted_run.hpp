@@ -71,6 +71,9 @@ class ScriptedAgent final : public Agent {
   }
   void observe(const Transition& transition) override { transitions.push_back(transition); }
   void on_episode_end() override { ++ends; }
+  // Its state is its episode count: the script resumes where it was.
+  void save(ByteWriter& out) const override { out.put(starts); }
+  void load(ByteReader& in) override { starts = in.get<int>("scripted agent episodes"); }
 
   int starts = 0;
   int ends = 0;

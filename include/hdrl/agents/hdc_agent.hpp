@@ -43,6 +43,8 @@ class HdcAgent final : public OffPolicyAgent {
   void on_stored(int slot, const Transition& transition) override;
   void learn() override;
   void sync_target() override { ensemble_.sync_target(); }
+  void save_model(ByteWriter& out) const override;
+  void load_model(ByteReader& in) override;
   // The latest single-state encoding, cached_features_, becomes that of `observation`; with
   // pre_encode it is reused when it already is.
   void encode_latest(std::span<const float> observation);

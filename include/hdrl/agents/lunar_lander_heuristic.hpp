@@ -24,6 +24,9 @@ class LunarLanderHeuristic final : public Agent {
   int greedy_act(std::span<const float> observation) override { return act(observation); }
   void observe(const Transition& /*transition*/) override {}
   void on_episode_end() override {}
+  // A fixed rule: nothing to save.
+  void save(ByteWriter& /*out*/) const override {}
+  void load(ByteReader& /*in*/) override {}
 };
 
 }  // namespace hdrl

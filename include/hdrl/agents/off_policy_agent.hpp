@@ -28,7 +28,12 @@ class OffPolicyAgent : public Agent {
   int member_greedy_action(int member, std::span<const float> observation);
   void observe(const Transition& transition) final;
   void on_episode_end() final;
+  // The schedule, both generators and the replay buffer, then the agent's own model.
+  void save(ByteWriter& out) const final;
+  void load(ByteReader& in) final;
 
+  int ensemble_size() const { return common_.ensemble_size; }
+  int observation_size() const { return observation_size_; }
   double epsilon() const { return schedule_.epsilon(); }
   int acting_member() const { return schedule_.state().acting_member; }
   long long steps() const { return schedule_.state().steps; }
@@ -46,7 +51,6 @@ class OffPolicyAgent : public Agent {
                  MaskDraw mask_draw, TieBreak acting_ties);
 
   const CommonConfig& common() const { return common_; }
-  int observation_size() const { return observation_size_; }
   int action_count() const { return action_count_; }
   // batch_size transitions drawn from the replay buffer.
   void sample_minibatch(Minibatch& minibatch) {
@@ -61,6 +65,9 @@ class OffPolicyAgent : public Agent {
   virtual void on_stored(int /*slot*/, const Transition& /*transition*/) {}
   virtual void learn() = 0;
   virtual void sync_target() = 0;
+  // The Q-function's state: what save() and load() add for the agent's own part.
+  virtual void save_model(ByteWriter& out) const = 0;
+  virtual void load_model(ByteReader& in) = 0;
 
   CommonConfig common_;
   int observation_size_;

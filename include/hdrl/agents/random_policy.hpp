@@ -22,6 +22,8 @@ class RandomPolicy final : public Agent {
   int greedy_act(std::span<const float> observation) override { return act(observation); }
   void observe(const Transition& /*transition*/) override {}
   void on_episode_end() override {}
+  void save(ByteWriter& out) const override { rng_.save(out); }
+  void load(ByteReader& in) override { rng_ = Pcg64::load(in); }
 
  private:
   int action_count_;

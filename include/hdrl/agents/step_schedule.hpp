@@ -42,6 +42,8 @@ class StepSchedule {
   bool count_episode();
 
   const ScheduleState& state() const { return state_; }
+  // Continues from a saved state; throws hdrl::Error for one this schedule could not reach.
+  void restore(const ScheduleState& state);
 
  private:
   void draw_acting_member(Pcg64& acting_rng);

@@ -9,6 +9,7 @@
 
 #include "hdrl/hdc/types.hpp"
 #include "hdrl/rng.hpp"
+#include "hdrl/serialization.hpp"
 
 namespace hdrl {
 
@@ -29,6 +30,10 @@ class PhasorEncoder {
 
   const RowMatrix& theta() const { return theta_; }  // n x D, obs_scale folded in
   const Eigen::RowVectorXf& bias() const { return bias_; }
+
+  // Theta and b; load() requires the sizes this encoder was made with.
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
 
  private:
   static bool has_one_nonzero_at_most_per_row(const Eigen::Ref<const RowMatrix>& states);

@@ -11,6 +11,7 @@
 #include "hdrl/choices.hpp"
 #include "hdrl/hdc/types.hpp"
 #include "hdrl/rng.hpp"
+#include "hdrl/serialization.hpp"
 
 namespace hdrl {
 
@@ -63,6 +64,10 @@ class StackedEnsemble {
   const RowMatrix& target_weights() const { return target_weights_; }
   const RowMatrix& prior() const { return prior_; }
   RowMatrix model() const { return weights_ - prior_; }
+
+  // The prior, the model and its delayed copy; load() requires this ensemble's shape.
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
 
  private:
   // The rows of some sub-models, action-major like weights() itself: all of them, or one

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hdrl/hdc/types.hpp"
+#include "hdrl/serialization.hpp"
 
 namespace hdrl {
 
@@ -23,6 +24,10 @@ class FeatureStore {
            const Eigen::Ref<const Eigen::RowVectorXf>& next_features);
   // out: resized to 2B x width, the s features of the B slots, then their s' features.
   void gather(std::span<const int> slots, RowMatrix& out) const;
+
+  // The filled slots; load() requires this store's capacity and width.
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
 
  private:
   Eigen::Map<const Eigen::RowVectorXf> row(int slot, int which) const;

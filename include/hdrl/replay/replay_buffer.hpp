@@ -12,6 +12,7 @@
 #include "hdrl/choices.hpp"
 #include "hdrl/hdc/types.hpp"
 #include "hdrl/rng.hpp"
+#include "hdrl/serialization.hpp"
 
 namespace hdrl {
 
@@ -45,6 +46,11 @@ class ReplayBuffer {
   bool masks_all_ones() const { return mask_prob_ >= 1.0; }
   // Transition i's mask (0 <= i < size(), in storage order), for inspection.
   std::span<const std::uint8_t> mask(int i) const;
+
+  // The stored transitions, their masks and where the next one goes. load() requires the
+  // capacity, observation size and member count this buffer was made with.
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
 
  private:
   void draw_mask(Pcg64& mask_rng, std::size_t slot);

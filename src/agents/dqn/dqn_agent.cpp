@@ -5,13 +5,17 @@
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <malloc.h>
 #include <torch/optim/adam.h>
+#include <torch/serialize/input-archive.h>
+#include <torch/serialize/output-archive.h>
 #include <torch/utils.h>
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <sstream>
 
 #include "double_dqn_target.hpp"
 #include "gradient_clipping.hpp"
@@ -111,6 +115,28 @@ class StackedMlp {
     return all;
   }
 
+  void write_to(torch::serialize::OutputArchive& archive, const std::string& name) const {
+    const std::vector<torch::Tensor> all = parameters();
+    for (std::size_t i = 0; i < all.size(); ++i)
+      archive.write(fmt::format("{}.{}", name, i), all[i]);
+  }
+
+  // Overwrites the values in place, so that the optimizer keeps its hold on these tensors.
+  void read_from(torch::serialize::InputArchive& archive, const std::string& name, ByteReader& in) {
+    torch::NoGradGuard no_grad;
+    const std::vector<torch::Tensor> all = parameters();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const std::string key = fmt::format("{}.{}", name, i);
+      torch::Tensor saved;
+      archive.read(key, saved);
+      if (saved.sizes() != all[i].sizes() || saved.scalar_type() != all[i].scalar_type()) {
+        in.fail(fmt::format("network tensor {} has shape {} where {} is expected", key,
+                            fmt::join(saved.sizes(), "x"), fmt::join(all[i].sizes(), "x")));
+      }
+      all[i].copy_(saved);
+    }
+  }
+
   std::vector<float> member_parameters(int member) const {
     std::vector<float> values;
     for (const auto& parameter : parameters()) {
@@ -202,8 +228,7 @@ DqnAgent::DqnAgent(const Config& config, int observation_size, int action_count,
 
 DqnAgent::~DqnAgent() = default;
 
-void DqnAgent::member_q_values(int member, std::span<const float> observation,
-                               std::span<float> q) {
+void DqnAgent::member_q_values(int member, std::span<const float> observation, std::span<float> q) {
   torch::NoGradGuard no_grad;
   const torch::Tensor x = view_of(observation.data(), {1, observation_size()});
   const torch::Tensor& values = networks_->online.forward_member(member, x);
@@ -263,12 +288,50 @@ void DqnAgent::learn() {
   const torch::Tensor loss = losses.sum().div_(static_cast<double>(batch));
   nets.optimizer.zero_grad();
   loss.backward();
-  if (max_grad_norm_ > 0) clip_gradient_norm_of_each_network(nets.online.parameters(), max_grad_norm_);
+  if (max_grad_norm_ > 0)
+    clip_gradient_norm_of_each_network(nets.online.parameters(), max_grad_norm_);
   nets.optimizer.step();
 }
 
 std::vector<float> DqnAgent::member_parameters(int member) const {
   return networks_->online.member_parameters(member);
+}
+
+void DqnAgent::save_model(ByteWriter& out) const {
+  const Networks& nets = *networks_;
+  torch::serialize::OutputArchive archive;
+  nets.online.write_to(archive, "online");
+  nets.target.write_to(archive, "target");
+  if (nets.prior) nets.prior->write_to(archive, "prior");
+  torch::serialize::OutputArchive optimizer;
+  nets.optimizer.save(optimizer);
+  archive.write("adam", optimizer);
+  std::ostringstream bytes;
+  archive.save_to(bytes);
+  out.put_bool(nets.prior.has_value());
+  out.put_string(bytes.str());
+}
+
+void DqnAgent::load_model(ByteReader& in) {
+  Networks& nets = *networks_;
+  if (in.get_bool("prior network flag") != nets.prior.has_value()) {
+    in.fail(fmt::format("the networks were saved {} a prior network, and this agent has {}",
+                        nets.prior ? "without" : "with", nets.prior ? "one" : "none"));
+  }
+  std::istringstream bytes(in.get_string("networks"));
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(bytes);
+    nets.online.read_from(archive, "online", in);
+    nets.target.read_from(archive, "target", in);
+    if (nets.prior) nets.prior->read_from(archive, "prior", in);
+    torch::serialize::InputArchive optimizer;
+    archive.read("adam", optimizer);
+    nets.optimizer.load(optimizer);
+  } catch (const c10::Error& error) {
+    in.fail(fmt::format("the networks' LibTorch archive does not load: {}",
+                        error.what_without_backtrace()));
+  }
 }
 
 }  // namespace hdrl

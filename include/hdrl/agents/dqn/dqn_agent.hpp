@@ -45,6 +45,9 @@ class DqnAgent final : public OffPolicyAgent {
                        std::span<float> q) override;
   void learn() override;
   void sync_target() override;
+  // The networks and Adam's state, in LibTorch's own archive format.
+  void save_model(ByteWriter& out) const override;
+  void load_model(ByteReader& in) override;
 
   double max_grad_norm_;                // 0: no clipping
   std::unique_ptr<Networks> networks_;  // weight initialisation has a stream of its own

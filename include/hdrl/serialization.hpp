@@ -1,0 +1,127 @@
+#pragma once
+
+// The binary form of a checkpoint's state: numbers in the machine's byte order (little-endian on
+// every target hdrl builds for, x86-64 and aarch64 alike), arrays with their length in front.
+// A reader checks every length against what it expects and names the field that is wrong, so
+// that a checkpoint of another shape is refused before anything is half-loaded.
+
+#include <fmt/format.h>
+
+#include <bit>
+#include <concepts>
+#include <cstdint>
+#include <cstring>
+#include <span>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "hdrl/error.hpp"
+
+namespace hdrl {
+
+static_assert(std::endian::native == std::endian::little,
+              "checkpoints are little-endian, as every supported target is");
+
+template <typename T>
+concept Number = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
+
+class ByteWriter {
+ public:
+  template <Number T>
+  void put(T value) {
+    append(&value, sizeof value);
+  }
+  void put_bool(bool value) { put<std::uint8_t>(value ? 1 : 0); }
+  // The length, then the values.
+  template <Number T>
+  void put_array(std::span<const T> values) {
+    put<std::uint64_t>(values.size());
+    append(values.data(), values.size_bytes());
+  }
+  void put_string(std::string_view text) {
+    put_array(std::span<const char>(text.data(), text.size()));
+  }
+
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  void append(const void* data, std::size_t size) {
+    if (size == 0) return;
+    bytes_.append(static_cast<const char*>(data), size);
+  }
+
+  std::string bytes_;
+};
+
+class ByteReader {
+ public:
+  // `source` names what is read in messages, e.g. the checkpoint's path.
+  ByteReader(std::string_view bytes, std::string source)
+      : bytes_(bytes), source_(std::move(source)) {}
+
+  template <Number T>
+  T get(std::string_view field) {
+    T value;
+    take(&value, sizeof value, field);
+    return value;
+  }
+  bool get_bool(std::string_view field) {
+    const auto value = get<std::uint8_t>(field);
+    if (value > 1) fail(fmt::format("{} is {}, not a truth value", field, value));
+    return value == 1;
+  }
+  // Exactly out.size() values, as put_array wrote them.
+  template <Number T>
+  void get_array_into(std::span<T> out, std::string_view field) {
+    const auto length = get<std::uint64_t>(field);
+    if (length != out.size()) {
+      fail(fmt::format("{} holds {} values where {} are expected", field, length, out.size()));
+    }
+    take(out.data(), out.size_bytes(), field);
+  }
+  template <Number T>
+  std::vector<T> get_array(std::string_view field) {
+    const auto length = get<std::uint64_t>(field);
+    if (length > remaining() / sizeof(T)) fail(fmt::format("{} is cut short", field));
+    std::vector<T> values(length);
+    take(values.data(), length * sizeof(T), field);
+    return values;
+  }
+  std::string get_string(std::string_view field) {
+    const std::vector<char> chars = get_array<char>(field);
+    return {chars.begin(), chars.end()};
+  }
+  // A field's value is `expected`: for sizes that the reading object already has.
+  template <Number T>
+  void expect(T expected, std::string_view field) {
+    const T value = get<T>(field);
+    if (value != expected)
+      fail(fmt::format("{} is {} where {} is expected", field, value, expected));
+  }
+  // Throws hdrl::Error if bytes are left over: a reader that stops early has misread.
+  void expect_end() const {
+    if (remaining() != 0)
+      fail(fmt::format("{} bytes are left over after the last field", remaining()));
+  }
+
+  std::size_t remaining() const { return bytes_.size() - position_; }
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw Error(fmt::format("{}: {}", source_, problem));
+  }
+
+ private:
+  void take(void* out, std::size_t size, std::string_view field) {
+    if (size > remaining()) fail(fmt::format("{} is cut short", field));
+    if (size == 0) return;
+    std::memcpy(out, bytes_.data() + position_, size);
+    position_ += size;
+  }
+
+  std::string_view bytes_;
+  std::size_t position_ = 0;
+  std::string source_;
+};
+
+}  // namespace hdrl
