@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev      # the test suite
   libbenchmark-dev               # micro-benchmarks
   libbox2d-dev                   # LunarLander's physics (Box2D 2.4)
+  zlib1g-dev                     # the CRC-32 that guards checkpoint files
   libtorch-dev                   # the DQN baselines (LibTorch 1.13; -DHDRL_WITH_TORCH=OFF skips)
   libopenblas0-openmp            # LibTorch's BLAS: without it libblas.so.3 is the reference one,
                                  # several times slower (and its threads follow OpenMP's)

@@ -125,6 +125,9 @@ std::vector<std::string> toml_file_as_assignments(const std::filesystem::path& p
 void validate(const Config& config);
 
 nlohmann::json to_json(const Config& config);
+// to_json's inverse, for the config a checkpoint or a summary.json records. Throws hdrl::Error
+// naming a key that is unknown, missing or has a value its type does not take, and validates.
+Config config_from_json(const nlohmann::json& values);
 // One line per key (name, type, allowed values, meaning), for --help and the docs.
 std::string describe_keys();
 

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "hdrl/rng.hpp"
+
 namespace hdrl {
 
 using Observation = std::vector<float>;
@@ -73,6 +75,10 @@ class Env {
   virtual Observation current_observation() const = 0;
   // This environment's StateRestorable side, or nullptr if it cannot restore a state.
   virtual StateRestorable* restorable() { return nullptr; }
+  // The generator that reset() continues, or nullptr for an environment that draws nothing.
+  // Between two episodes it is all of an environment's future that its options do not fix: a
+  // checkpoint saves it, and a resumed run restores it before its next reset().
+  virtual std::optional<Pcg64>* generator() { return nullptr; }
 };
 
 // Environment options as given on the command line (--env-opt key=value).

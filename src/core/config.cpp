@@ -425,6 +425,24 @@ std::vector<std::string> toml_file_as_assignments(const std::filesystem::path& p
   return assignments;
 }
 
+Config config_from_json(const nlohmann::json& values) {
+  if (!values.is_object()) throw Error("a recorded config must be a JSON object");
+  Config config;
+  for (const auto& key : config_keys()) {
+    const std::string name(key.name);
+    if (!values.contains(name)) throw Error(fmt::format("the recorded config lacks key '{}'", name));
+    set_key(config, name, assignment_text(values[name]));
+  }
+  for (const auto& [name, value] : values.items()) {
+    const bool known = std::ranges::any_of(config_keys(), [&](const ConfigKey& key) {
+      return key.name == name;
+    });
+    if (!known) throw Error(fmt::format("the recorded config has an unknown key '{}'", name));
+  }
+  validate(config);
+  return config;
+}
+
 void validate(const Config& config) {
   for (const auto& key : config_keys()) {
     if (const auto* range = std::get_if<Range>(&key.allowed)) {

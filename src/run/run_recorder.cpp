@@ -14,7 +14,8 @@ RunRecorder::RunRecorder(const fs::path& directory, bool overwrite) : directory_
   if (error || !fs::is_directory(directory_)) {
     throw Error(fmt::format("cannot create output directory '{}'", directory_.string()));
   }
-  for (const char* name : {"episodes.csv", "evaluations.csv", "summary.json"}) {
+  for (const char* name :
+       {"episodes.csv", "evaluations.csv", "summary.json", kCheckpointFileName}) {
     if (!overwrite && fs::exists(directory_ / name)) {
       throw Error(
           fmt::format("'{}' already holds a run ({}): choose another --out or pass "
@@ -22,8 +23,9 @@ RunRecorder::RunRecorder(const fs::path& directory, bool overwrite) : directory_
                       directory_.string(), name));
     }
   }
-  // An overwritten run's evaluations must not outlive it.
+  // An overwritten run's evaluations and checkpoint must not outlive it.
   fs::remove(directory_ / "evaluations.csv", error);
+  fs::remove(directory_ / kCheckpointFileName, error);
   start_episodes(kEpisodesHeader);
 }
 
@@ -36,6 +38,61 @@ void RunRecorder::start_episodes(std::string_view header) {
   }
   episodes_ << header << '\n' << std::flush;
   check_written();
+}
+
+namespace {
+
+// Keeps the header and the first `rows` rows of the CSV file at `path` (written to a temporary
+// file and renamed, so a kill leaves the file whole); returns the header.
+std::string keep_rows(const fs::path& path, long long rows) {
+  std::ifstream in(path);
+  std::string header;
+  if (!in || !std::getline(in, header)) {
+    throw Error(fmt::format("cannot resume: '{}' is missing or empty", path.string()));
+  }
+  std::string kept = header + '\n';
+  std::string line;
+  long long count = 0;
+  while (count < rows && std::getline(in, line)) {
+    if (in.eof()) break;  // a row without its newline: torn by a kill, not kept
+    kept += line + '\n';
+    ++count;
+  }
+  if (count < rows) {
+    throw Error(fmt::format("cannot resume: '{}' holds {} whole rows, the checkpoint counts {}",
+                            path.string(), count, rows));
+  }
+  const fs::path temporary = fs::path(path) += ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    out << kept;
+    if (!out) throw Error(fmt::format("cannot write '{}'", temporary.string()));
+  }
+  fs::rename(temporary, path);
+  return header;
+}
+
+}  // namespace
+
+RunRecorder RunRecorder::continuing(const fs::path& directory, long long episodes,
+                                    long long evaluations) {
+  RunRecorder recorder(directory);
+  const fs::path episodes_path = directory / "episodes.csv";
+  const std::string header = keep_rows(episodes_path, episodes);
+  if (episodes > 0) {
+    recorder.furthest_state_column_ = header.ends_with(std::string(",") + kFurthestStateColumn);
+  }
+  recorder.episodes_.open(episodes_path, std::ios::app);
+  recorder.check_written();
+  if (evaluations > 0) {
+    const fs::path evaluations_path = directory / "evaluations.csv";
+    keep_rows(evaluations_path, evaluations);
+    recorder.evaluations_.open(evaluations_path, std::ios::app);
+  } else {
+    std::error_code ignored;
+    fs::remove(directory / "evaluations.csv", ignored);
+  }
+  return recorder;
 }
 
 void RunRecorder::check_written() const {
@@ -72,8 +129,7 @@ void RunRecorder::record(const EvaluationRecord& evaluation) {
     evaluations_ << kEvaluationsHeader << '\n';
   }
   evaluations_ << fmt::format("{},{},{},{},{}\n", evaluation.total_steps, evaluation.episodes,
-                              evaluation.mean_return, evaluation.min_return,
-                              evaluation.max_return)
+                              evaluation.mean_return, evaluation.min_return, evaluation.max_return)
                << std::flush;
   if (!evaluations_) throw Error(fmt::format("writing '{}' failed", path.string()));
 }

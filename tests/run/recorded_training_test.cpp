@@ -72,9 +72,9 @@ TEST_F(TrainAndRecord, RecordsAGreedyEvaluationEveryPeriodOnItsOwnEnvironment) {
   EXPECT_EQ(agent.greedy_acts, 12);
   EXPECT_EQ(evaluation_env.seeds.front(), std::optional(evaluation_seed(7)));
   EXPECT_EQ(env_.seeds.front(), std::optional<std::uint64_t>(7));
-  ASSERT_TRUE(outcome.best_evaluation.has_value());
-  EXPECT_EQ(outcome.best_evaluation->total_steps, 4);  // the first of equal means
-  EXPECT_EQ(outcome.last_evaluation->total_steps, 8);
+  ASSERT_TRUE(outcome.progress.best_evaluation.has_value());
+  EXPECT_EQ(outcome.progress.best_evaluation->total_steps, 4);  // the first of equal means
+  EXPECT_EQ(outcome.progress.last_evaluation->total_steps, 8);
 }
 
 TEST_F(TrainAndRecord, RefusesAnEvaluationPlanThatIsNotPositiveOrHasNoEnvironment) {
@@ -93,8 +93,8 @@ TEST_F(TrainAndRecord, WritesOneRowPerFinishedEpisodeWithTheStepsSoFar) {
   const TrainingOutcome outcome = train({.steps = 7}, {0, 1, 0, 1});
   // episode,return,length,total_steps; the fourth episode is cut at step 7 and not written.
   EXPECT_EQ(rows(), (std::vector<std::string>{"1,2,2,2", "2,4,2,4", "3,2,2,6"}));
-  EXPECT_EQ(outcome.totals.episodes, 3);
-  EXPECT_EQ(outcome.totals.total_steps, 7);
+  EXPECT_EQ(outcome.progress.totals.episodes, 3);
+  EXPECT_EQ(outcome.progress.totals.total_steps, 7);
 }
 
 TEST_F(TrainAndRecord, WritesTodaysColumnsForAnEnvironmentWithoutAFurthestState) {
@@ -125,7 +125,7 @@ TEST_F(TrainAndRecord, SolveRuleStopsAtTheEpisodeThatMakesCountAtOrAboveTheRetur
   const TrainingOutcome outcome =
       train({.episodes = 50, .solve = SolveRule{.min_return = 4.0, .count = 3}}, {1, 0, 1, 0, 1});
   EXPECT_EQ(outcome.solved_episode, std::optional<long long>(5));
-  EXPECT_EQ(outcome.totals.episodes, 5);
+  EXPECT_EQ(outcome.progress.totals.episodes, 5);
   EXPECT_EQ(rows().size(), 5U);
 }
 
@@ -133,7 +133,7 @@ TEST_F(TrainAndRecord, SolveRuleUnmetRunsTheWholeBudget) {
   const TrainingOutcome outcome =
       train({.episodes = 6, .solve = SolveRule{.min_return = 4.5, .count = 1}});
   EXPECT_EQ(outcome.solved_episode, std::nullopt);
-  EXPECT_EQ(outcome.totals.episodes, 6);
+  EXPECT_EQ(outcome.progress.totals.episodes, 6);
 }
 
 TEST_F(TrainAndRecord, KeepsTheMeanReturnOfTheLastTwentyEpisodes) {

@@ -2,10 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <memory>
+
 #include <utility>
 #include <vector>
 
 #include "../support/scripted_run.hpp"
+#include "../support/error_of.hpp"
+#include "hdrl/envs/wrappers.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
@@ -13,6 +18,66 @@ namespace {
 
 using testing::ScriptedAgent;
 using testing::ScriptedEnv;
+
+// ScriptedEnv whose reward at one step of the whole run is not a number.
+class NanRewardAt final : public EnvWrapper {
+ public:
+  NanRewardAt(int episode_length, int bad_step)
+      : EnvWrapper(std::make_unique<ScriptedEnv>(episode_length)), bad_step_(bad_step) {}
+  StepResult step(int action) override {
+    StepResult result = EnvWrapper::step(action);
+    if (++steps_ == bad_step_) result.reward = std::numeric_limits<double>::quiet_NaN();
+    return result;
+  }
+
+ private:
+  int bad_step_;
+  int steps_ = 0;
+};
+
+TEST(RunTraining, NamesTheEpisodeAndStepOfANanRewardAfterRecordingTheEpisodesBefore) {
+  NanRewardAt env(3, 5);
+  ScriptedAgent agent;
+  std::vector<EpisodeRecord> episodes;
+  EXPECT_EQ(testing::error_of([&] {
+              run_training(env, agent, {.episodes = 4}, 7,
+                           [&](const EpisodeRecord& e) { episodes.push_back(e); });
+            }),
+            "episode 2, step 2: the environment's reward is nan");
+  EXPECT_EQ(episodes.size(), 1U);
+  EXPECT_EQ(agent.transitions.size(), 4U) << "the bad step never reaches the agent";
+}
+
+TEST(RunTraining, StopsBetweenEpisodesBeforeTheNextResetWhenAskedTo) {
+  ScriptedEnv env(3);
+  ScriptedAgent agent;
+  std::vector<long long> asked;
+  const RunTotals totals = run_training(
+      env, agent, {.episodes = 10}, 7, nullptr, {},
+      {.go_on = [&](const RunTotals& so_far) {
+        asked.push_back(so_far.episodes);
+        return so_far.episodes < 2;
+      }});
+  EXPECT_EQ(totals.episodes, 2);
+  EXPECT_EQ(asked, (std::vector<long long>{1, 2}));
+  EXPECT_EQ(env.seeds.size(), 2U) << "no reset after the run stopped";
+}
+
+TEST(RunTraining, AResumedRunContinuesItsTotalsFromAnUnseededReset) {
+  ScriptedEnv env(3);
+  ScriptedAgent agent;
+  std::vector<EpisodeRecord> episodes;
+  const RunTotals totals = run_training(
+      env, agent, {.episodes = 5}, 7, [&](const EpisodeRecord& e) { episodes.push_back(e); }, {},
+      {.resumed_from = RunTotals{.episodes = 3, .total_steps = 9, .wall_seconds = 100.0}});
+  EXPECT_EQ(totals.episodes, 5);
+  EXPECT_EQ(totals.total_steps, 15);
+  ASSERT_EQ(episodes.size(), 2U);
+  EXPECT_EQ(episodes[0].episode, 4);
+  EXPECT_EQ(episodes[0].total_steps, 12);
+  EXPECT_GE(episodes[0].wall_seconds, 100.0);
+  EXPECT_EQ(env.seeds.front(), std::nullopt) << "the restored generator goes on";
+}
 
 TEST(RunTraining, RecordsEveryFinishedEpisode) {
   ScriptedEnv env(3);

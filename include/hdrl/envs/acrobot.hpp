@@ -29,6 +29,7 @@ class Acrobot final : public Env, public StateRestorable {
 
   const BoxSpace& observation_space() const override { return observation_space_; }
   const DiscreteSpace& action_space() const override { return action_space_; }
+  std::optional<Pcg64>* generator() override { return &rng_; }
 
   // [theta1, theta2, dtheta1, dtheta2]
   std::vector<double> state() const override;

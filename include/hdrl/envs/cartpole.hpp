@@ -28,6 +28,7 @@ class CartPole final : public Env, public StateRestorable {
 
   const BoxSpace& observation_space() const override { return observation_space_; }
   const DiscreteSpace& action_space() const override { return action_space_; }
+  std::optional<Pcg64>* generator() override { return &rng_; }
 
   std::vector<double> state() const override;
   Observation current_observation() const override;

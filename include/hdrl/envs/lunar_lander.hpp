@@ -71,6 +71,7 @@ class LunarLander final : public Env {
 
   const BoxSpace& observation_space() const override { return observation_space_; }
   const DiscreteSpace& action_space() const override { return action_space_; }
+  std::optional<Pcg64>* generator() override { return &rng_; }
 
   // The lander body's origin, orientation and motion, and the legs' ground contacts:
   // [x (m), y (m), angle (rad), vx (m/s), vy (m/s), angular velocity (rad/s), contact of

@@ -26,6 +26,7 @@ class MountainCar final : public Env, public StateRestorable {
 
   const BoxSpace& observation_space() const override { return observation_space_; }
   const DiscreteSpace& action_space() const override { return action_space_; }
+  std::optional<Pcg64>* generator() override { return &rng_; }
 
   // [position, velocity]
   std::vector<double> state() const override;

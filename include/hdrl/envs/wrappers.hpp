@@ -24,6 +24,7 @@ class EnvWrapper : public Env {
   // The wrapped environment's, so that a restored state bypasses the wrappers, as Gymnasium's
   // env.unwrapped.state = ... does.
   StateRestorable* restorable() override;
+  std::optional<Pcg64>* generator() override;
 
  protected:
   Env& inner() { return *inner_; }

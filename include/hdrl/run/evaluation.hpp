@@ -27,6 +27,8 @@ struct EvaluationRecord {
   double mean_return = 0.0;
   double min_return = 0.0;
   double max_return = 0.0;
+
+  bool operator==(const EvaluationRecord&) const = default;
 };
 
 // The returns of `episodes` greedy episodes. The first reset takes `seed` when given; later

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <deque>
 #include <numeric>
+#include <vector>
 
 namespace hdrl {
 
@@ -15,11 +16,16 @@ inline constexpr std::size_t kAverageWindow = 20;
 class MovingAverage {
  public:
   explicit MovingAverage(std::size_t window) : window_(window) {}
+  // Continues from the values of another's values(), oldest first.
+  MovingAverage(std::size_t window, const std::vector<double>& recent) : window_(window) {
+    for (const double value : recent) add(value);
+  }
 
   void add(double value) {
     values_.push_back(value);
     if (values_.size() > window_) values_.pop_front();
   }
+  std::vector<double> values() const { return {values_.begin(), values_.end()}; }
   bool empty() const { return values_.empty(); }
   double mean() const {
     return values_.empty() ? 0.0

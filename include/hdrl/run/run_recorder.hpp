@@ -5,7 +5,8 @@
 // written to a temporary file first so that a reader never sees half of it. episodes.csv has the
 // columns of kEpisodesHeader, and a last column furthest_state when the environment reports one
 // (the first episode tells: until it finishes, the file holds kEpisodesHeader alone). A run
-// that evaluates its policy writes DIR/evaluations.csv as well, a row per evaluation.
+// that evaluates its policy writes DIR/evaluations.csv as well, a row per evaluation. A run
+// directory may hold DIR/checkpoint.hdrl too, which an overwrite removes with the rest.
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "hdrl/run/evaluation.hpp"
 #include "hdrl/run/train_loop.hpp"
@@ -23,6 +25,12 @@ class RunRecorder {
  public:
   // Throws hdrl::Error if DIR already holds a run and overwrite is false, or cannot be written.
   RunRecorder(const std::filesystem::path& directory, bool overwrite);
+  // Continues the run in DIR where its checkpoint left it: its first `episodes` episodes and
+  // `evaluations` evaluations are kept, any rows written after the checkpoint dropped (a killed
+  // run may have gone on past it), and the next ones appended. Throws hdrl::Error if DIR holds
+  // fewer rows than that, or cannot be rewritten.
+  static RunRecorder continuing(const std::filesystem::path& directory, long long episodes,
+                                long long evaluations);
 
   // Throws hdrl::Error if the episode reports furthest_state and the first did not, or the
   // other way round, or if the file cannot be written.
@@ -34,6 +42,7 @@ class RunRecorder {
   const std::filesystem::path& directory() const { return directory_; }
 
  private:
+  explicit RunRecorder(std::filesystem::path directory) : directory_(std::move(directory)) {}
   void start_episodes(std::string_view header);
   void check_written() const;
 
@@ -48,6 +57,8 @@ nlohmann::json run_summary(const std::string& who_key, const std::string& who,
                            const std::string& env, const EnvOptions& env_options,
                            std::uint64_t seed, const RunTotals& totals);
 
+// Where `hdrl train` saves the run's state (training_checkpoint.hpp): part of the run it records.
+inline constexpr const char* kCheckpointFileName = "checkpoint.hdrl";
 inline constexpr const char* kEpisodesHeader = "episode,return,length,total_steps,wall_seconds";
 inline constexpr const char* kFurthestStateColumn = "furthest_state";
 inline constexpr const char* kEvaluationsHeader =

@@ -37,6 +37,7 @@ struct RunTotals {
   long long total_steps = 0;
   double wall_seconds = 0.0;
 
+  bool operator==(const RunTotals&) const = default;
   double steps_per_second() const {
     return static_cast<double>(total_steps) / std::max(wall_seconds, 1e-9);
   }
@@ -51,9 +52,20 @@ struct StepHook {
   std::function<void(const RunTotals&)> call{};
 };
 
+// A run that goes on between two episodes, for checkpoints and for stopping on a signal.
+struct BetweenEpisodes {
+  // A run that continues from a checkpoint: its totals then. The environment and the agent have
+  // been restored to where they stood, so the run goes on with the environment's next reset().
+  std::optional<RunTotals> resumed_from{};
+  // Called after an episode's callback and hook when the run goes on, before the next reset:
+  // false ends the run there.
+  std::function<bool(const RunTotals&)> go_on{};
+};
+
 // The first reset uses the seed (as Gymnasium's reset(seed=seed)); later resets continue the
-// environment's generator. Wall time includes the hook's.
+// environment's generator. Wall time includes the hook's, and a resumed run's time before.
 RunTotals run_training(Env& env, Agent& agent, const RunLimits& limits, std::uint64_t seed,
-                       const EpisodeCallback& on_episode, const StepHook& every_steps = {});
+                       const EpisodeCallback& on_episode, const StepHook& every_steps = {},
+                       const BetweenEpisodes& between = {});
 
 }  // namespace hdrl

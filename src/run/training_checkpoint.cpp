@@ -1,0 +1,153 @@
+#include "hdrl/run/training_checkpoint.hpp"
+
+#include <Eigen/Core>
+
+#include "hdrl/error.hpp"
+#include "hdrl/run/checkpoint_file.hpp"
+#include "hdrl/serialization.hpp"
+
+namespace hdrl {
+namespace {
+
+void put_evaluation(ByteWriter& out, const std::optional<EvaluationRecord>& record) {
+  out.put_bool(record.has_value());
+  if (!record) return;
+  out.put(record->total_steps);
+  out.put(record->episodes);
+  out.put(record->mean_return);
+  out.put(record->min_return);
+  out.put(record->max_return);
+}
+
+std::optional<EvaluationRecord> get_evaluation(ByteReader& in) {
+  if (!in.get_bool("evaluation flag")) return std::nullopt;
+  EvaluationRecord record;
+  record.total_steps = in.get<long long>("evaluation steps");
+  record.episodes = in.get<long long>("evaluation episodes");
+  record.mean_return = in.get<double>("evaluation mean");
+  record.min_return = in.get<double>("evaluation minimum");
+  record.max_return = in.get<double>("evaluation maximum");
+  return record;
+}
+
+void put_progress(ByteWriter& out, const RunState& progress) {
+  out.put(progress.totals.episodes);
+  out.put(progress.totals.total_steps);
+  out.put(progress.totals.wall_seconds);
+  out.put(progress.solve_count);
+  out.put_array(std::span<const double>(progress.recent_returns));
+  out.put(progress.evaluations);
+  put_evaluation(out, progress.last_evaluation);
+  put_evaluation(out, progress.best_evaluation);
+}
+
+RunState get_progress(ByteReader& in) {
+  RunState progress;
+  progress.totals.episodes = in.get<long long>("episodes");
+  progress.totals.total_steps = in.get<long long>("total steps");
+  progress.totals.wall_seconds = in.get<double>("wall seconds");
+  progress.solve_count = in.get<long long>("solve count");
+  progress.recent_returns = in.get_array<double>("recent returns");
+  progress.evaluations = in.get<long long>("evaluations");
+  progress.last_evaluation = get_evaluation(in);
+  progress.best_evaluation = get_evaluation(in);
+  if (progress.totals.episodes < 0 || progress.totals.total_steps < progress.totals.episodes ||
+      progress.solve_count < 0 || progress.solve_count > progress.totals.episodes ||
+      progress.recent_returns.size() > kAverageWindow || progress.evaluations < 0) {
+    in.fail("its run progress is impossible");
+  }
+  return progress;
+}
+
+std::string generator_bytes(Env& env) {
+  ByteWriter out;
+  const std::optional<Pcg64>* generator = env.generator();
+  out.put_bool(generator != nullptr && generator->has_value());
+  if (generator != nullptr && generator->has_value()) (*generator)->save(out);
+  return out.bytes();
+}
+
+void restore_generator(Env& env, const std::string& bytes, const std::string& source) {
+  ByteReader in(bytes, source);
+  const bool saved = in.get_bool("generator flag");
+  std::optional<Pcg64>* generator = env.generator();
+  if (saved != (generator != nullptr)) {
+    in.fail(saved ? "it has a generator, and this environment draws nothing"
+                  : "it has no generator, and this environment draws from one");
+  }
+  if (saved) *generator = Pcg64::load(in);
+  in.expect_end();
+}
+
+}  // namespace
+
+std::string build_instruction_sets() { return Eigen::SimdInstructionSetsInUse(); }
+
+void save_training_checkpoint(const std::filesystem::path& path, const nlohmann::json& run,
+                              bool finished, const RunState& progress, const Agent& agent, Env& env,
+                              Env* evaluation_env) {
+  ByteWriter body;
+  put_progress(body, progress);
+  ByteWriter agent_bytes;
+  agent.save(agent_bytes);
+  body.put_string(agent_bytes.bytes());
+  body.put_string(generator_bytes(env));
+  body.put_string(evaluation_env != nullptr && progress.evaluations > 0
+                      ? generator_bytes(*evaluation_env)
+                      : std::string());
+  write_checkpoint_file(path, {.header = {{"run", run},
+                                          {"finished", finished},
+                                          {"build", build_instruction_sets()},
+                                          {"episodes", progress.totals.episodes},
+                                          {"total_steps", progress.totals.total_steps},
+                                          {"wall_seconds", progress.totals.wall_seconds}},
+                               .body = body.bytes()});
+}
+
+TrainingCheckpoint read_training_checkpoint(const std::filesystem::path& path) {
+  const CheckpointContents contents = read_checkpoint_file(path);
+  const std::string source = fmt::format("checkpoint '{}'", path.string());
+  const nlohmann::json& header = contents.header;
+  for (const auto& [key, is_right_type] :
+       {std::pair{"run", header.contains("run") && header["run"].is_object()},
+        {"finished", header.contains("finished") && header["finished"].is_boolean()},
+        {"build", header.contains("build") && header["build"].is_string()}}) {
+    if (!is_right_type) throw Error(fmt::format("{}: its header lacks '{}'", source, key));
+  }
+  TrainingCheckpoint checkpoint{.source = source,
+                                .run = header["run"],
+                                .finished = header["finished"].get<bool>(),
+                                .build = header["build"].get<std::string>()};
+  ByteReader in(contents.body, source);
+  checkpoint.progress = get_progress(in);
+  checkpoint.agent = in.get_string("agent state");
+  checkpoint.environment = in.get_string("environment generator");
+  checkpoint.evaluation_environment = in.get_string("evaluation environment generator");
+  in.expect_end();
+  return checkpoint;
+}
+
+bool is_resumable_checkpoint(const std::filesystem::path& path) {
+  try {
+    return std::filesystem::exists(path) && !read_training_checkpoint(path).finished;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+void restore_agent(const TrainingCheckpoint& checkpoint, Agent& agent) {
+  ByteReader in(checkpoint.agent, checkpoint.source);
+  agent.load(in);
+  in.expect_end();
+}
+
+void restore_environments(const TrainingCheckpoint& checkpoint, std::uint64_t seed, Env& env,
+                          Env* evaluation_env) {
+  env.reset(seed);
+  restore_generator(env, checkpoint.environment, checkpoint.source);
+  if (evaluation_env == nullptr || checkpoint.progress.evaluations == 0) return;
+  evaluation_env->reset(evaluation_seed(seed));
+  restore_generator(*evaluation_env, checkpoint.evaluation_environment, checkpoint.source);
+}
+
+}  // namespace hdrl
