@@ -3,9 +3,13 @@ add_executable(hdrl
   env_options.cpp
   progress_line.cpp
   train_command.cpp
+  train_run.cpp
+  stop_signals.cpp
   rollout_command.cpp
   envs_command.cpp
   eval_command.cpp
+  act_command.cpp
+  export_command.cpp
   experiment_command.cpp)
 target_link_libraries(hdrl PRIVATE hdrl::hdrl CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   hdrl_warnings hdrl_arch)

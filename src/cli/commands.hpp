@@ -11,5 +11,7 @@ void add_rollout_command(CLI::App& app);
 void add_envs_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
+void add_act_command(CLI::App& app);
+void add_export_command(CLI::App& app);
 
 }  // namespace hdrl::cli

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   hdrl::cli::add_rollout_command(app);
   hdrl::cli::add_envs_command(app);
   hdrl::cli::add_eval_command(app);
+  hdrl::cli::add_act_command(app);
+  hdrl::cli::add_export_command(app);
   hdrl::cli::add_experiment_command(app);
   try {
     reject_unknown_verb(app, argc, argv);

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "hdrl/error.hpp"
+#include "hdrl/run/training_checkpoint.hpp"
 
 namespace hdrl {
 namespace {
@@ -18,14 +19,19 @@ namespace fs = std::filesystem;
 
 nlohmann::json identity_of(const Trial& trial) { return {{"arguments", trial.train_arguments()}}; }
 
+// The identity recorded in the trial's directory: a discarded value if it is missing or unreadable.
+nlohmann::json recorded_identity(const fs::path& directory) {
+  std::ifstream in(directory / "trial.json");
+  return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+}
+
 bool has_finished(const fs::path& out, const Trial& trial) {
   const fs::path directory = out / trial.directory();
   if (!fs::exists(directory / "summary.json")) return false;
-  std::ifstream in(directory / "trial.json");
   // A finished run whose settings cannot be read is refused as well: taking it as this trial
   // could put another run's results into the aggregate. (A failed parse gives a discarded value,
   // which compares neither equal nor unequal to anything, so it is tested for first.)
-  const nlohmann::json identity = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  const nlohmann::json identity = recorded_identity(directory);
   if (identity.is_discarded()) {
     throw Error(fmt::format(
         "'{}' holds a finished trial run whose trial.json is missing or unreadable, so its "
@@ -48,6 +54,13 @@ std::vector<Trial> pending_trials(const std::vector<Trial>& trials, const fs::pa
   std::copy_if(trials.begin(), trials.end(), std::back_inserter(pending),
                [&](const Trial& trial) { return !has_finished(out, trial); });
   return pending;
+}
+
+bool has_resumable_checkpoint(const fs::path& out, const Trial& trial) {
+  const fs::path directory = out / trial.directory();
+  if (!is_resumable_checkpoint(directory / kCheckpointFileName)) return false;
+  const nlohmann::json identity = recorded_identity(directory);
+  return !identity.is_discarded() && identity == identity_of(trial);
 }
 
 void write_trial_identity(const fs::path& out, const Trial& trial) {

@@ -32,11 +32,16 @@ void run_trials(const fs::path& program, const std::vector<Trial>& pending,
                 const TrialEvents& events) {
   std::vector<ChildCommand> commands;
   for (const Trial& trial : pending) {
-    write_trial_identity(out, trial);
     const fs::path directory = out / trial.directory();
-    std::vector<std::string> arguments = trial.train_arguments();
-    // An unfinished trial starts over: trials are deterministic, so it ends as it would have.
-    arguments.insert(arguments.end(), {"--out", directory.string(), "--overwrite"});
+    // Trials are deterministic, so one continued from its checkpoint, or started over, ends as
+    // it would have.
+    std::vector<std::string> arguments{"train", "--resume", directory.string()};
+    if (!has_resumable_checkpoint(out, trial)) {
+      write_trial_identity(out, trial);
+      arguments = trial.train_arguments();
+      arguments.insert(arguments.end(), {"--out", directory.string(), "--overwrite",
+                                         "--checkpoint-every", std::to_string(kTrialCheckpointEvery)});
+    }
     commands.push_back({program, arguments, directory / "log.txt"});
   }
   RunProgress progress(pending, finished_before, jobs, Clock::now());

@@ -236,6 +236,16 @@ INSTANTIATE_TEST_SUITE_P(
                  "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run "
                  "--eval-episodes 3",
                  "--eval-episodes requires --eval-every"},
+        BadInput{"CheckpointPeriodZero",
+                 "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run "
+                 "--checkpoint-every 0",
+                 "--checkpoint-every must be positive"},
+        BadInput{"NoAlgo", "train --env CartPole-v1 --episodes 2 --out {dir}/run",
+                 "train needs --algo (or --resume DIR)"},
+        BadInput{"ResumeWithSettings", "train --resume {dir}/run --episodes 3",
+                 "--episodes excludes --resume"},
+        BadInput{"ResumeWithoutCheckpoint", "train --resume {dir}/run",
+                 "holds no checkpoint (checkpoint.hdrl is missing)"},
         BadInput{
             "MalformedEnvOpt",
             "train --algo bqhd --env CartPole-v1 --episodes 2 --out {dir}/run --env-opt novalue",

@@ -10,7 +10,9 @@
 #include <fstream>
 
 #include "../support/scratch_directory.hpp"
+#include "../support/scripted_run.hpp"
 #include "hdrl/error.hpp"
+#include "hdrl/run/training_checkpoint.hpp"
 
 namespace hdrl {
 namespace {
@@ -43,6 +45,26 @@ class TrialDirectories : public testing::ScratchDirectoryTest {
     std::ofstream(dir_ / trial.directory() / "summary.json") << "{}";
   }
 };
+
+TEST_F(TrialDirectories, ContinuesATrialFromACheckpointOfItsOwnArgumentsOnly) {
+  const std::vector<Trial> trials = two_by_two();
+  EXPECT_FALSE(has_resumable_checkpoint(dir_, trials[0]));
+  write_trial_identity(dir_, trials[0]);
+  EXPECT_FALSE(has_resumable_checkpoint(dir_, trials[0])) << "an identity without a checkpoint";
+  const fs::path checkpoint = dir_ / trials[0].directory() / kCheckpointFileName;
+  testing::ScriptedEnv env(2);
+  testing::ScriptedAgent agent;
+  env.reset(0);
+  save_training_checkpoint(checkpoint, nlohmann::json::object(), /*finished=*/false, {}, agent, env, nullptr);
+  EXPECT_TRUE(has_resumable_checkpoint(dir_, trials[0]));
+  Trial longer = trials[0];
+  longer.episodes = 80;  // the experiment changed since the checkpoint was written
+  EXPECT_FALSE(has_resumable_checkpoint(dir_, longer));
+  save_training_checkpoint(checkpoint, nlohmann::json::object(), /*finished=*/true, {}, agent, env, nullptr);
+  EXPECT_FALSE(has_resumable_checkpoint(dir_, trials[0])) << "a finished run starts over";
+  std::ofstream(checkpoint, std::ios::trunc) << "damaged";
+  EXPECT_FALSE(has_resumable_checkpoint(dir_, trials[0])) << "a damaged file starts over";
+}
 
 TEST_F(TrialDirectories, HasEveryTrialPendingBeforeAnyRan) {
   EXPECT_EQ(pending_trials(two_by_two(), dir_).size(), 4U);

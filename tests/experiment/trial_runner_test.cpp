@@ -12,8 +12,10 @@
 #include <fstream>
 
 #include "../support/scratch_directory.hpp"
+#include "../support/scripted_run.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/experiment/resume.hpp"
+#include "hdrl/run/training_checkpoint.hpp"
 
 namespace hdrl {
 namespace {
@@ -40,10 +42,24 @@ TEST_F(TrialRunner, RunsTheCommandWithEachTrialsArgumentsAndDirectory) {
   for (const Trial& trial : kTrials) {
     const fs::path directory = dir_ / trial.directory();
     EXPECT_EQ(read(directory / "log.txt"),
-              fmt::format("{} --out {} --overwrite\n", fmt::join(trial.train_arguments(), " "),
-                          directory.string()));
+              fmt::format("{} --out {} --overwrite --checkpoint-every {}\n",
+                          fmt::join(trial.train_arguments(), " "), directory.string(),
+                          kTrialCheckpointEvery));
     EXPECT_TRUE(fs::exists(directory / "trial.json"));
   }
+}
+
+TEST_F(TrialRunner, ResumesATrialFromItsCheckpoint) {
+  const Trial& trial = kTrials.front();
+  write_trial_identity(dir_, trial);
+  const fs::path directory = dir_ / trial.directory();
+  testing::ScriptedEnv env(2);
+  testing::ScriptedAgent agent;
+  env.reset(0);
+  save_training_checkpoint(directory / kCheckpointFileName, nlohmann::json::object(), /*finished=*/false, {}, agent, env,
+                           nullptr);
+  run_trials("/bin/echo", {trial}, 0, 1, dir_, {});
+  EXPECT_EQ(read(directory / "log.txt"), fmt::format("train --resume {}\n", directory.string()));
 }
 
 TEST_F(TrialRunner, RecordsTheIdentityThatARerunChecks) {

@@ -2,8 +2,9 @@
 
 // An experiment's output directory across sittings. Each trial's directory records the
 // arguments it runs with (trial.json) before it starts, and its summary.json once it has
-// finished: a rerun skips the trials that finished with the same arguments, starts the others
-// over, and refuses a directory whose finished trials were run with other ones.
+// finished: a rerun skips the trials that finished with the same arguments, continues those
+// that have a checkpoint from the same arguments, starts the others over, and refuses a
+// directory whose finished trials were run with other ones.
 
 #include <cstddef>
 #include <filesystem>
@@ -17,6 +18,11 @@ namespace hdrl {
 // for a finished trial that was run with other arguments.
 std::vector<Trial> pending_trials(const std::vector<Trial>& trials,
                                   const std::filesystem::path& out);
+
+// Whether `trial`'s directory below `out` holds a whole checkpoint of an unfinished run with the
+// trial's arguments, from which `hdrl train --resume` continues it. Call it before
+// write_trial_identity.
+bool has_resumable_checkpoint(const std::filesystem::path& out, const Trial& trial);
 
 // Records, before it runs, the arguments of `trial` in its directory below `out`.
 void write_trial_identity(const std::filesystem::path& out, const Trial& trial);

@@ -20,8 +20,12 @@ struct TrialEvents {
   std::function<void(const RunStatus& status)> tick;  // about four times a second, if set
 };
 
+// Each trial saves a checkpoint every so many episodes, from which a later sitting continues it.
+inline constexpr int kTrialCheckpointEvery = 100;
+
 // Runs `program` (the hdrl command) with each trial's train_arguments() and --out its
-// directory below `out`, `jobs` at a time, having recorded its identity there (resume.hpp).
+// directory below `out`, `jobs` at a time, having recorded its identity there (resume.hpp); or,
+// for a trial with a checkpoint from the same arguments, `train --resume` its directory.
 // `finished_before` counts the experiment's trials already finished, for the progress. Throws
 // hdrl::Error naming each failed trial's log and its last line, once all have ended.
 void run_trials(const std::filesystem::path& program, const std::vector<Trial>& pending,
