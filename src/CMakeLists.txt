@@ -6,9 +6,10 @@ add_subdirectory(replay)
 add_subdirectory(agents)
 add_subdirectory(run)
 add_subdirectory(experiment)
+add_subdirectory(export)
 add_subdirectory(cli)
 
 add_library(hdrl_all INTERFACE)
 target_link_libraries(hdrl_all INTERFACE hdrl_core hdrl_envs hdrl_hdc hdrl_replay hdrl_agents hdrl_run
-  hdrl_experiment)
+  hdrl_experiment hdrl_export)
 add_library(hdrl::hdrl ALIAS hdrl_all)

@@ -1,0 +1,3 @@
+# A trained agent's policy as source code for other toolchains.
+add_library(hdrl_export STATIC c_policy.cpp)
+target_link_libraries(hdrl_export PUBLIC hdrl_agents PRIVATE fmt::fmt hdrl_warnings hdrl_arch)
