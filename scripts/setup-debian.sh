@@ -12,6 +12,7 @@ packages=(
   libfmt-dev                     # formatting (g++ 12 has no std::format)
   libgtest-dev libgmock-dev      # the test suite
   libbenchmark-dev               # micro-benchmarks
+  clang libclang-rt-dev          # the fuzzers (libFuzzer, AddressSanitizer, UBSan)
   libbox2d-dev                   # LunarLander's physics (Box2D 2.4)
   zlib1g-dev                     # the CRC-32 that guards checkpoint files
   libtorch-dev                   # the DQN baselines (LibTorch 1.13; -DHDRL_WITH_TORCH=OFF skips)

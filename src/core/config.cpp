@@ -24,6 +24,9 @@ template <class... Ts>
 struct Overloaded : Ts... {
   using Ts::operator()...;
 };
+// C++20 deduces this itself; clang 14 (the fuzz build's compiler) needs it spelled out.
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
 
 std::vector<ConfigKey> make_keys() {
   return {
@@ -433,7 +436,8 @@ Config config_from_json(const nlohmann::json& values) {
     if (!values.contains(name)) throw Error(fmt::format("the recorded config lacks key '{}'", name));
     set_key(config, name, assignment_text(values[name]));
   }
-  for (const auto& [name, value] : values.items()) {
+  for (const auto& item : values.items()) {
+    const std::string& name = item.key();
     const bool known = std::ranges::any_of(config_keys(), [&](const ConfigKey& key) {
       return key.name == name;
     });

@@ -106,17 +106,19 @@ CheckpointContents read_checkpoint_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(fmt::format("cannot read checkpoint '{}'", path.string()));
   const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  const std::string source = fmt::format("checkpoint '{}'", path.string());
+  return parse_checkpoint(bytes, fmt::format("checkpoint '{}'", path.string()));
+}
+
+CheckpointContents parse_checkpoint(std::string_view bytes, const std::string& source) {
   auto fail = [&source](const std::string& problem) -> void {
     throw Error(fmt::format("{}: {}", source, problem));
   };
-  if (bytes.size() < kPrefixSize || std::string_view(bytes).substr(0, kMagic.size()) != kMagic) {
+  if (bytes.size() < kPrefixSize || bytes.substr(0, kMagic.size()) != kMagic) {
     fail(bytes.size() >= kMagic.size() && bytes.starts_with(kMagic)
              ? "is cut short"
              : "is not an hdrl checkpoint (no HDRLCKPT at its start)");
   }
-  ByteReader prefix(std::string_view(bytes).substr(kMagic.size(), kPrefixSize - kMagic.size()),
-                    source);
+  ByteReader prefix(bytes.substr(kMagic.size(), kPrefixSize - kMagic.size()), source);
   const auto version = prefix.get<std::uint32_t>("format version");
   if (version != kCheckpointFormatVersion) {
     fail(fmt::format("has format version {}; this build reads version {}", version,
@@ -130,8 +132,8 @@ CheckpointContents read_checkpoint_file(const fs::path& path) {
   if (header_size + body_size != available) {
     fail(fmt::format("has {} bytes after its end", available - header_size - body_size));
   }
-  const std::string_view header = std::string_view(bytes).substr(kPrefixSize, header_size);
-  const std::string_view body = std::string_view(bytes).substr(kPrefixSize + header_size);
+  const std::string_view header = bytes.substr(kPrefixSize, header_size);
+  const std::string_view body = bytes.substr(kPrefixSize + header_size);
   if (crc32_of(header, body) != crc) fail("is corrupt (its checksum does not match its contents)");
   CheckpointContents contents{.header = nlohmann::json::parse(header, nullptr, false),
                               .body = std::string(body)};

@@ -83,9 +83,9 @@ void restore_generator(Env& env, const std::string& bytes, const std::string& so
 
 std::string build_instruction_sets() { return Eigen::SimdInstructionSetsInUse(); }
 
-void save_training_checkpoint(const std::filesystem::path& path, const nlohmann::json& run,
-                              bool finished, const RunState& progress, const Agent& agent, Env& env,
-                              Env* evaluation_env) {
+CheckpointContents training_checkpoint_contents(const nlohmann::json& run, bool finished,
+                                                const RunState& progress, const Agent& agent,
+                                                Env& env, Env* evaluation_env) {
   ByteWriter body;
   put_progress(body, progress);
   ByteWriter agent_bytes;
@@ -95,18 +95,29 @@ void save_training_checkpoint(const std::filesystem::path& path, const nlohmann:
   body.put_string(evaluation_env != nullptr && progress.evaluations > 0
                       ? generator_bytes(*evaluation_env)
                       : std::string());
-  write_checkpoint_file(path, {.header = {{"run", run},
-                                          {"finished", finished},
-                                          {"build", build_instruction_sets()},
-                                          {"episodes", progress.totals.episodes},
-                                          {"total_steps", progress.totals.total_steps},
-                                          {"wall_seconds", progress.totals.wall_seconds}},
-                               .body = body.bytes()});
+  return {.header = {{"run", run},
+                     {"finished", finished},
+                     {"build", build_instruction_sets()},
+                     {"episodes", progress.totals.episodes},
+                     {"total_steps", progress.totals.total_steps},
+                     {"wall_seconds", progress.totals.wall_seconds}},
+          .body = body.bytes()};
+}
+
+void save_training_checkpoint(const std::filesystem::path& path, const nlohmann::json& run,
+                              bool finished, const RunState& progress, const Agent& agent,
+                              Env& env, Env* evaluation_env) {
+  write_checkpoint_file(
+      path, training_checkpoint_contents(run, finished, progress, agent, env, evaluation_env));
 }
 
 TrainingCheckpoint read_training_checkpoint(const std::filesystem::path& path) {
-  const CheckpointContents contents = read_checkpoint_file(path);
-  const std::string source = fmt::format("checkpoint '{}'", path.string());
+  return parse_training_checkpoint(read_checkpoint_file(path),
+                                   fmt::format("checkpoint '{}'", path.string()));
+}
+
+TrainingCheckpoint parse_training_checkpoint(const CheckpointContents& contents,
+                                             const std::string& source) {
   const nlohmann::json& header = contents.header;
   for (const auto& [key, is_right_type] :
        {std::pair{"run", header.contains("run") && header["run"].is_object()},

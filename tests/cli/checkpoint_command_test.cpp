@@ -175,22 +175,17 @@ TEST_F(CheckpointCommand, ActNamesTheFirstBadLineAndKeepsTheActionsBeforeIt) {
 
 TEST_F(CheckpointCommand, FineTunesFromAnotherRunsAgentOfTheSameAlgorithmAndShape) {
   train_whole();
-  const auto tuned = run_hdrl(
-      "train --algo bqhd --env CartPole-v1 --episodes 3 --set dim=512 "
-      "--init-from " +
-      out("whole") + " --out " + out("tuned"));
+  auto fine_tune = [&](const std::string& settings, const std::string& name) {
+    return run_hdrl("train " + settings + " --env CartPole-v1 --episodes 3 --init-from " +
+                    out("whole") + " --out " + out(name));
+  };
+  const auto tuned = fine_tune("--algo bqhd --set dim=512", "tuned");
   ASSERT_EQ(tuned.exit_code, 0) << tuned.output;
   EXPECT_THAT(tuned.output, HasSubstr("starting from the agent of " + out("whole")));
-  const auto other_algorithm = run_hdrl(
-      "train --algo qhd --env CartPole-v1 --episodes 3 "
-      "--init-from " +
-      out("whole") + " --out " + out("qhd"));
+  const auto other_algorithm = fine_tune("--algo qhd", "qhd");
   EXPECT_EQ(other_algorithm.exit_code, 1);
   EXPECT_THAT(other_algorithm.output, HasSubstr("its agent is bqhd, this run's is qhd"));
-  const auto other_shape = run_hdrl(
-      "train --algo bqhd --env CartPole-v1 --episodes 3 --set "
-      "dim=256 --init-from " +
-      out("whole") + " --out " + out("small"));
+  const auto other_shape = fine_tune("--algo bqhd --set dim=256", "small");
   EXPECT_EQ(other_shape.exit_code, 1);
   EXPECT_THAT(other_shape.output, HasSubstr("encoder Theta is 4 x 512 where 4 x 256 is expected"));
 }

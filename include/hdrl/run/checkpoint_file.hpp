@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 namespace hdrl {
 
@@ -27,5 +28,7 @@ void write_checkpoint_file(const std::filesystem::path& path, const CheckpointCo
 // Throws hdrl::Error naming the problem: no such file, not a checkpoint, another format version,
 // cut short or too long, a checksum that does not match, a header that is not JSON.
 CheckpointContents read_checkpoint_file(const std::filesystem::path& path);
+// The same for a file's bytes; `source` names them in messages ("checkpoint 'PATH'").
+CheckpointContents parse_checkpoint(std::string_view bytes, const std::string& source);
 
 }  // namespace hdrl

@@ -16,6 +16,7 @@
 
 #include "hdrl/agent.hpp"
 #include "hdrl/env.hpp"
+#include "hdrl/run/checkpoint_file.hpp"
 #include "hdrl/run/recorded_training.hpp"
 #include "hdrl/run/run_recorder.hpp"
 
@@ -40,9 +41,16 @@ std::string build_instruction_sets();
 void save_training_checkpoint(const std::filesystem::path& path, const nlohmann::json& run,
                               bool finished, const RunState& progress, const Agent& agent, Env& env,
                               Env* evaluation_env);
+// What save_training_checkpoint writes, before it is written.
+CheckpointContents training_checkpoint_contents(const nlohmann::json& run, bool finished,
+                                                const RunState& progress, const Agent& agent,
+                                                Env& env, Env* evaluation_env);
 
 // Throws hdrl::Error naming what is wrong with the file (checkpoint_file.hpp) or its contents.
 TrainingCheckpoint read_training_checkpoint(const std::filesystem::path& path);
+// The same for a file's contents; `source` names them in messages.
+TrainingCheckpoint parse_training_checkpoint(const CheckpointContents& contents,
+                                             const std::string& source);
 
 // Whether `path` holds a whole checkpoint of a run that has not finished: one to resume.
 bool is_resumable_checkpoint(const std::filesystem::path& path);
