@@ -209,8 +209,11 @@ void set_from_toml(Config& config, const ConfigKey& key, const toml::node& node)
   std::visit(
       Overloaded{
           [&](int Config::*field) {
+    // Asked for an integer, toml++ casts a float node to one unchecked (undefined behaviour
+    // beyond int64's range, found by the TOML fuzzer): only an integer node is read.
+    if (!node.is_integer()) throw Error(toml_type_error(key.name, "an integer", where));
     const auto value = node.value<int64_t>();
-    if (!node.is_integer() || !value) throw Error(toml_type_error(key.name, "an integer", where));
+    if (!value) throw Error(toml_type_error(key.name, "an integer", where));
     if (*value < std::numeric_limits<int>::min() || *value > std::numeric_limits<int>::max())
       throw Error(toml_type_error(key.name, "an integer that fits in 32 bits", where));
     config.*field = static_cast<int>(*value);

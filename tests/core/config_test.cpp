@@ -147,6 +147,8 @@ TEST(Config, RejectsAnUnknownOrMistypedTomlKey) {
               HasSubstr("unknown config key 'learning_rat'"));
   EXPECT_THAT(error_of([&] { apply_toml_text(config, "dim = \"big\"\n", "a.toml"); }),
               HasSubstr("'dim' needs an integer"));
+  EXPECT_THAT(error_of([&] { apply_toml_text(config, "dim = 9.8e109\n", "a.toml"); }),
+              HasSubstr("'dim' needs an integer"));
 }
 
 TEST(Config, AppliesTheSelectedAlgorithmsTableAfterTheTopLevelKeysAndSkipsTheOthers) {
