@@ -166,7 +166,7 @@ Aggregate read_aggregate(const fs::path& file) {
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw Error(fmt::format("'{}' is not JSON: {}", file.string(), e.what()));
   }
   try {

@@ -94,6 +94,11 @@ TEST(RolloutErrors, MalformedJsonNamesTheLineAndKeepsEarlierOutput) {
   EXPECT_EQ(std::count(failure.output.begin(), failure.output.end(), '\n'), 1);
 }
 
+TEST(RolloutErrors, ANumberBeyondDoublesRangeIsMalformedJson) {
+  EXPECT_THAT(failed_rollout("CartPole-v1", "2E399").message,
+              StartsWith("line 1: malformed JSON: number overflow"));
+}
+
 TEST(RolloutErrors, AMissingOrNegativeSeedIsNamed) {
   EXPECT_EQ(failed_rollout("CartPole-v1", R"({"steps": []})").message, "line 1: missing \"seed\"");
   EXPECT_THAT(failed_rollout("CartPole-v1", R"({"seed": -1, "steps": []})").message,

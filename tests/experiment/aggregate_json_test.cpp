@@ -104,13 +104,17 @@ TEST_F(DamagedAggregate, NamesAMissingSizeAsMalformed) {
 class AggregateFile : public testing::ScratchDirectoryTest {};
 
 TEST_F(AggregateFile, ThatIsNotJsonIsNamed) {
-  const std::string file = write_file("aggregate.json", "{\"groups\": [");
-  EXPECT_THROW(
-      try { read_aggregate(file); } catch (const Error& e) {
-        EXPECT_THAT(e.what(), HasSubstr("'" + file + "' is not JSON"));
-        throw;
-      },
-      Error);
+  // The second holds a number beyond double's range, which nlohmann reports as out_of_range.
+  for (const char* text : {"{\"groups\": [", "{\"seeds\": 2E399}"}) {
+    const std::string file = write_file("aggregate.json", text);
+    EXPECT_THROW(
+        try { read_aggregate(file); } catch (const Error& e) {
+          EXPECT_THAT(e.what(), HasSubstr("'" + file + "' is not JSON"));
+          throw;
+        },
+        Error)
+        << text;
+  }
 }
 
 TEST_F(AggregateFile, ThatIsNoAggregateIsNamed) {
