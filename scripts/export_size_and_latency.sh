@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
-# The size of an exported C policy and the latency of one hdrl_policy_act(), for the README:
-# BQHD with its defaults on CartPole-v1, trained for EPISODES episodes (seed 0), exported as
-# float and as int8, each compiled with cc -O2 and timed over many calls on fixed observations.
-# Usage: scripts/export_size_and_latency.sh HDRL_BINARY [EPISODES]
+# The size of an exported C policy, the latency of one hdrl_policy_act() and the return it earns,
+# for the README: ALGO trained with its defaults (and CONFIG, if given) on CartPole-long for
+# EPISODES episodes (seed 0), exported as float and as int8, each compiled with cc -O2, timed
+# over many calls on fixed observations, and loaded back as a shared library by
+# `hdrl eval --policy-library` for 100 CartPole-long episodes (evaluation seed 100).
+# Usage: scripts/export_size_and_latency.sh HDRL_BINARY [ALGO [EPISODES [CONFIG]]]
 set -euo pipefail
 hdrl=$1
-episodes=${2:-100}
+algo=${2:-bqhd}
+episodes=${3:-400}
+config=${4:+--config "$4"}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-"$hdrl" train --algo bqhd --env CartPole-v1 --episodes "$episodes" --seed 0 --out "$work/run" > /dev/null
+# shellcheck disable=SC2086  # config is two words or none
+"$hdrl" train --algo "$algo" --env CartPole-long --episodes "$episodes" --seed 0 $config --out "$work/run" > /dev/null
 cat > "$work/time_act.c" <<'C'
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
@@ -50,7 +55,9 @@ for precision in f32 int8; do
   "$hdrl" export --checkpoint "$work/run" --precision "$precision" --out "$work/$precision" > /dev/null
   cc -std=c99 -O2 -Wall -Werror -I"$work/$precision" -c "$work/$precision/hdrl_policy.c" -o "$work/$precision/hdrl_policy.o"
   cc -std=c99 -O2 -Wall -Werror -I"$work/$precision" "$work/time_act.c" "$work/$precision/hdrl_policy.o" -lm -o "$work/$precision/time_act"
+  cc -std=c99 -O2 -Wall -Werror -shared -fPIC "$work/$precision/hdrl_policy.c" -lm -o "$work/$precision/policy.so"
   source_bytes=$(cat "$work/$precision/hdrl_policy.c" "$work/$precision/hdrl_policy.h" | wc -c)
   object_bytes=$(size -B "$work/$precision/hdrl_policy.o" | awk 'NR == 2 {print $1 + $2 + $3}')
-  echo "$precision: source $source_bytes bytes, compiled $object_bytes bytes (text + data + bss); $("$work/$precision/time_act")"
+  mean_return=$("$hdrl" eval --policy-library "$work/$precision/policy.so" --env CartPole-long --episodes 100 --seed 100 --out "$work/eval-$precision" | sed -n 's/^return: mean \([^,]*\),.*/\1/p')
+  echo "$algo $precision: source $source_bytes bytes, compiled $object_bytes bytes (text + data + bss); $("$work/$precision/time_act"); mean return over 100 CartPole-long episodes $mean_return"
 done

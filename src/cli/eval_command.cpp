@@ -1,5 +1,5 @@
-// hdrl eval: runs a fixed policy, or the greedy policy of a trained agent (a run's checkpoint),
-// for N episodes, recorded as `hdrl train` records a run (DIR/episodes.csv and DIR/summary.json),
+// hdrl eval: runs a fixed policy, the greedy policy of a trained agent (a run's checkpoint) or an
+// exported C policy compiled as a shared library, for N episodes, recorded as `hdrl train` records a run (DIR/episodes.csv and DIR/summary.json),
 // and prints the spread of the returns.
 
 #include <fmt/format.h>
@@ -17,6 +17,7 @@
 #include "hdrl/envs/wrappers.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/experiment/statistics.hpp"
+#include "hdrl/export/policy_library.hpp"
 #include "hdrl/run/greedy_policy.hpp"
 #include "hdrl/run/make_policy.hpp"
 #include "hdrl/run/moving_average.hpp"
@@ -38,6 +39,7 @@ struct EvalArgs {
   std::vector<std::string> env_opts;
   std::string checkpoint;
   std::optional<int> member;
+  std::string policy_library;
   bool overwrite = false;
 };
 
@@ -96,8 +98,16 @@ PolicyOnEnv fixed_policy(const EvalArgs& args) {
   if (args.env.empty()) throw Error("eval needs --env NAME");
   const EnvOptions env_options = parse_env_options(args.env_opts);
   const std::unique_ptr<Env> env = make_env(args.env, env_options);
+  const int actions = env->action_space().n;
+  if (!args.policy_library.empty()) {
+    return {.name = fmt::format("exported policy {}", args.policy_library),
+            .policy = std::make_unique<PolicyLibrary>(
+                args.policy_library, static_cast<int>(env->observation_space().size()), actions),
+            .env = args.env,
+            .env_options = env_options};
+  }
   return {.name = args.policy,
-          .policy = make_policy(args.policy, args.env, env->action_space().n, args.seed),
+          .policy = make_policy(args.policy, args.env, actions, args.seed),
           .env = args.env,
           .env_options = env_options};
 }
@@ -184,11 +194,18 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--member", args->member,
                   "With --checkpoint: sub-model I of the ensemble acts alone, instead of the vote")
       ->needs(checkpoint);
+  auto* library = cmd->add_option(
+      "--policy-library", args->policy_library,
+      "An exported policy (hdrl export) compiled as a shared library: cc -std=c99 -O2 -shared "
+      "-fPIC hdrl_policy.c -lm -o policy.so");
   checkpoint->excludes(policy);
+  library->excludes(policy, checkpoint);
   cmd->add_flag("--overwrite", args->overwrite, "Replace a run already in --out");
   cmd->callback([args] {
-    if (args->policy.empty() && args->checkpoint.empty()) {
-      throw Error("eval needs --policy heuristic, --policy random or --checkpoint DIR");
+    if (args->policy.empty() && args->checkpoint.empty() && args->policy_library.empty()) {
+      throw Error(
+          "eval needs --policy heuristic, --policy random, --checkpoint DIR or --policy-library "
+          "FILE");
     }
     run(*args);
   });

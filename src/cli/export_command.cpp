@@ -62,7 +62,7 @@ void add_export_command(CLI::App& app) {
   auto args = std::make_shared<ExportArgs>();
   auto* command = app.add_subcommand(
       "export",
-      "Write a trained HDC agent's greedy policy as C99 (hdrl_policy.h, hdrl_policy.c) that "
+      "Write a trained agent's greedy policy as C99 (hdrl_policy.h, hdrl_policy.c) that "
       "needs only libm: int hdrl_policy_act(const float *observation)");
   command->add_option("--checkpoint", args->checkpoint, "A training run's directory")->required();
   command->add_option("--out", args->out, "Directory for hdrl_policy.h and hdrl_policy.c")

@@ -1,10 +1,15 @@
-// `hdrl export`: the C99 policy compiles with warnings as errors and returns the library's
-// action, float model for float model; the int8 model agrees on nearly every observation.
+// `hdrl export`: the C99 policy of an HDC agent and of a DQN compiles with warnings as errors and
+// returns the library's action, float weights for float weights, and plays the agent's own
+// episodes when loaded back by `hdrl eval --policy-library`; int8 weights agree on nearly every
+// observation. (The int8 export's return against the float's, for an agent trained to the
+// end, is measured by scripts/export_size_and_latency.sh.)
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -39,58 +44,85 @@ int main(void) {
 
 constexpr int kObservations = 10000;
 
-class ExportCommand : public testing::ScratchDirectoryTest {
+struct TrainedAgent {
+  const char* name;
+  const char* train;  // `hdrl train`'s arguments beside --env and --out
+};
+
+void PrintTo(const TrainedAgent& agent, std::ostream* out) { *out << agent.name; }
+
+class ExportCommand : public testing::ScratchDirectoryTest,
+                      public ::testing::WithParamInterface<TrainedAgent> {
  protected:
   void SetUp() override {
     ScratchDirectoryTest::SetUp();
-    ASSERT_EQ(run_hdrl("train --algo bqhd --env CartPole-v1 --episodes 40 --seed 2 --set dim=512 "
-                       "--out " +
-                       out("run"))
-                  .exit_code,
-              0);
+    const auto trained = run_hdrl(fmt::format("train {} --env CartPole-v1 --out {}",
+                                              GetParam().train, out("run")));
+    ASSERT_EQ(trained.exit_code, 0) << trained.output;
     // CartPole states where the policy has work to do: within the episode's bounds.
     Pcg64 draws(11);
+    std::string json_lines;
+    std::string text_lines;
     for (int n = 0; n < kObservations; ++n) {
       const std::vector<float> observation{
           static_cast<float>(draws.uniform(-2.4, 2.4)), static_cast<float>(draws.uniform(-2, 2)),
           static_cast<float>(draws.uniform(-0.2, 0.2)), static_cast<float>(draws.uniform(-2, 2))};
-      json_lines_ += fmt::format("[{}]\n", fmt::join(observation, ","));
-      text_lines_ += fmt::format("{}\n", fmt::join(observation, " "));
+      json_lines += fmt::format("[{}]\n", fmt::join(observation, ","));
+      text_lines += fmt::format("{}\n", fmt::join(observation, " "));
     }
-    write_file("observations.jsonl", json_lines_);
-    write_file("observations.txt", text_lines_);
+    write_file("observations.jsonl", json_lines);
+    write_file("observations.txt", text_lines);
     write_file("driver.c", kDriver);
   }
 
-  // The exported policy's actions on the observations, compiled as a user would.
-  std::vector<std::string> exported_actions(const std::string& precision) {
+  // Exports the run's policy into DIR/PRECISION and compiles it as a user would: a program
+  // that reads observations, and a shared library for `hdrl eval --policy-library`.
+  std::string export_policy(const std::string& precision) {
     const std::string directory = out(precision);
     const auto exported = run_hdrl("export --checkpoint " + out("run") + " --precision " +
                                    precision + " --out " + directory);
     EXPECT_EQ(exported.exit_code, 0) << exported.output;
-    const auto compiled = run_command(fmt::format(
-        "cc -std=c99 -O2 -Wall -Werror -I{0} {1}/driver.c {0}/hdrl_policy.c -lm -o {0}/policy",
-        directory, dir_.string()));
-    EXPECT_EQ(compiled.exit_code, 0) << compiled.output;
-    return lines_of(
-        run_command(directory + "/policy", (dir_ / "observations.txt").string()).output);
+    for (const char* build : {"{1}/driver.c {0}/hdrl_policy.c -lm -o {0}/policy",
+                              "-shared -fPIC {0}/hdrl_policy.c -lm -o {0}/policy.so"}) {
+      const auto compiled =
+          run_command(fmt::format(fmt::runtime(std::string("cc -std=c99 -O2 -Wall -Werror -I{0} ") +
+                                                build),
+                                  directory, dir_.string()));
+      EXPECT_EQ(compiled.exit_code, 0) << compiled.output;
+    }
+    return directory;
+  }
+
+  std::vector<std::string> exported_actions(const std::string& precision) {
+    return lines_of(run_command(export_policy(precision) + "/policy",
+                                (dir_ / "observations.txt").string())
+                        .output);
   }
   std::vector<std::string> library_actions() {
     return lines_of(
         run_hdrl("act --checkpoint " + out("run"), (dir_ / "observations.jsonl").string()).output);
   }
 
-  std::string json_lines_;
-  std::string text_lines_;
+  // The episodes.csv of 100 CartPole-long episodes of `policy` ("--checkpoint DIR" or
+  // "--policy-library FILE"), wall time (the last column) left out.
+  std::vector<std::string> evaluated_episodes(const std::string& policy, const std::string& name) {
+    const auto evaluated = run_hdrl(fmt::format(
+        "eval {} --env CartPole-long --episodes 100 --seed 5 --out {}", policy, out(name)));
+    EXPECT_EQ(evaluated.exit_code, 0) << evaluated.output;
+    std::vector<std::string> rows;
+    std::ifstream csv(dir_ / name / "episodes.csv");
+    for (std::string row; std::getline(csv, row);) rows.push_back(row.substr(0, row.rfind(',')));
+    return rows;
+  }
 };
 
-TEST_F(ExportCommand, AFloatExportReturnsTheLibrarysActionOnEveryObservation) {
+TEST_P(ExportCommand, AFloatExportReturnsTheLibrarysActionOnEveryObservation) {
   const std::vector<std::string> library = library_actions();
   ASSERT_EQ(library.size(), static_cast<std::size_t>(kObservations));
   EXPECT_EQ(exported_actions("f32"), library);
 }
 
-TEST_F(ExportCommand, AnInt8ExportAgreesWithTheLibraryOnNearlyEveryObservation) {
+TEST_P(ExportCommand, AnInt8ExportAgreesWithTheLibraryOnNearlyEveryObservation) {
   const std::vector<std::string> library = library_actions();
   const std::vector<std::string> int8 = exported_actions("int8");
   ASSERT_EQ(int8.size(), library.size());
@@ -101,7 +133,27 @@ TEST_F(ExportCommand, AnInt8ExportAgreesWithTheLibraryOnNearlyEveryObservation) 
   EXPECT_GT(rate, 0.98);
 }
 
-TEST_F(ExportCommand, NamesAMemberOutsideTheEnsembleAnUnknownPrecisionAndADqn) {
+TEST_P(ExportCommand, AFloatExportEvaluatedAsALibraryPlaysTheAgentsEpisodes) {
+  const std::string library = export_policy("f32") + "/policy.so";
+  EXPECT_EQ(evaluated_episodes("--policy-library " + library, "exported"),
+            evaluated_episodes("--checkpoint " + out("run"), "agent"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Agents, ExportCommand,
+    ::testing::Values(TrainedAgent{"Bqhd", "--algo bqhd --episodes 40 --seed 2 --set dim=512"},
+                      TrainedAgent{"BdqnWithPrior",
+                                   "--algo bdqn --episodes 25 --seed 2 --set prior_scale=3"},
+                      TrainedAgent{"Ddqn", "--algo ddqn --episodes 40 --seed 2"}),
+    [](const auto& test) { return std::string(test.param.name); });
+
+class ExportErrors : public testing::ScratchDirectoryTest {};
+
+TEST_F(ExportErrors, NameAMemberOutsideTheEnsembleAnUnknownPrecisionAndAPolicyOfTheWrongShape) {
+  ASSERT_EQ(run_hdrl("train --algo bqhd --env CartPole-v1 --episodes 2 --set dim=64 --out " +
+                     out("run"))
+                .exit_code,
+            0);
   const auto member =
       run_hdrl("export --checkpoint " + out("run") + " --member 10 --out " + out("member"));
   EXPECT_EQ(member.exit_code, 1);
@@ -110,12 +162,23 @@ TEST_F(ExportCommand, NamesAMemberOutsideTheEnsembleAnUnknownPrecisionAndADqn) {
       run_hdrl("export --checkpoint " + out("run") + " --precision int4 --out " + out("int4"));
   EXPECT_NE(precision.exit_code, 0);
   EXPECT_THAT(precision.output, HasSubstr("int4"));
-  ASSERT_EQ(
-      run_hdrl("train --algo ddqn --env CartPole-v1 --episodes 2 --out " + out("ddqn")).exit_code,
-      0);
-  const auto dqn = run_hdrl("export --checkpoint " + out("ddqn") + " --out " + out("ddqn-c"));
-  EXPECT_EQ(dqn.exit_code, 1);
-  EXPECT_THAT(dqn.output, HasSubstr("only the HDC agents (qhd, tqhd, bqhd) export to C"));
+
+  ASSERT_EQ(run_hdrl("export --checkpoint " + out("run") + " --out " + out("c")).exit_code, 0);
+  ASSERT_EQ(run_command(fmt::format("cc -std=c99 -O2 -shared -fPIC {0}/hdrl_policy.c -lm -o "
+                                    "{0}/policy.so",
+                                    out("c")))
+                .exit_code,
+            0);
+  const auto wrong_env = run_hdrl("eval --policy-library " + out("c") +
+                                  "/policy.so --env Acrobot-v1 --episodes 1 --out " + out("e"));
+  EXPECT_EQ(wrong_env.exit_code, 1);
+  EXPECT_THAT(wrong_env.output, HasSubstr("takes 4 observation values and chooses among 2 actions; "
+                                          "the environment has 6 and 3"));
+  const auto not_a_library = run_hdrl("eval --policy-library " + out("c") +
+                                      "/hdrl_policy.c --env CartPole-v1 --episodes 1 --out " +
+                                      out("e2"));
+  EXPECT_EQ(not_a_library.exit_code, 1);
+  EXPECT_THAT(not_a_library.output, HasSubstr("cannot load"));
 }
 
 }  // namespace

@@ -137,6 +137,21 @@ class StackedMlp {
     }
   }
 
+  // Network `member`'s layers, each weight transposed to outputs x inputs.
+  DenseNetwork member_network(int member) const {
+    torch::NoGradGuard no_grad;
+    DenseNetwork layers;
+    for (std::size_t l = 0; l < weights_.size(); ++l) {
+      const torch::Tensor weight = weights_[l][member].t().contiguous();
+      const torch::Tensor bias = biases_[l][member].contiguous();
+      layers.push_back({.inputs = static_cast<int>(weight.size(1)),
+                        .outputs = static_cast<int>(weight.size(0)),
+                        .weight = {weight.data_ptr<float>(), weight.data_ptr<float>() + weight.numel()},
+                        .bias = {bias.data_ptr<float>(), bias.data_ptr<float>() + bias.numel()}});
+    }
+    return layers;
+  }
+
   std::vector<float> member_parameters(int member) const {
     std::vector<float> values;
     for (const auto& parameter : parameters()) {
@@ -295,6 +310,16 @@ void DqnAgent::learn() {
 
 std::vector<float> DqnAgent::member_parameters(int member) const {
   return networks_->online.member_parameters(member);
+}
+
+NetworkEnsemble DqnAgent::network_ensemble() const {
+  NetworkEnsemble ensemble{
+      .online = {}, .prior = {}, .prior_scale = static_cast<float>(common().prior_scale)};
+  for (int member = 0; member < common().ensemble_size; ++member) {
+    ensemble.online.push_back(networks_->online.member_network(member));
+    if (networks_->prior) ensemble.prior.push_back(networks_->prior->member_network(member));
+  }
+  return ensemble;
 }
 
 void DqnAgent::save_model(ByteWriter& out) const {

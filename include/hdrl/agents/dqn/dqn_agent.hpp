@@ -21,12 +21,13 @@
 #include <memory>
 #include <vector>
 
+#include "hdrl/agents/network_ensemble.hpp"
 #include "hdrl/agents/off_policy_agent.hpp"
 #include "hdrl/config.hpp"
 
 namespace hdrl {
 
-class DqnAgent final : public OffPolicyAgent {
+class DqnAgent final : public OffPolicyAgent, public NetworkEnsembleSource {
  public:
   // Throws hdrl::Error for an invalid config. Sets LibTorch's thread count to config.threads for
   // the whole process.
@@ -37,6 +38,8 @@ class DqnAgent final : public OffPolicyAgent {
 
   // The trainable parameters of network `member` (weights, then bias, layer by layer).
   std::vector<float> member_parameters(int member) const;
+
+  NetworkEnsemble network_ensemble() const override;
 
  private:
   struct Networks;
