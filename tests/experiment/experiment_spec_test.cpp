@@ -55,7 +55,7 @@ TEST(Experiments, ChainCoversTenLengthsWithThePapersStoppingRule) {
   EXPECT_DOUBLE_EQ(spec.solve->min_return, 10.0);
   EXPECT_EQ(spec.solve->count, 50);
   EXPECT_EQ(spec.episodes, 2000);
-  const Trial& trial = spec.trials().front();
+  const Trial trial = spec.trials().front();
   EXPECT_THAT(trial.train_arguments(),
               ::testing::IsSupersetOf({"--solve-return", "10", "--solve-count", "50"}));
 }
