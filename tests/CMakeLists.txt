@@ -14,11 +14,10 @@ function(hdrl_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_subdirectory(core)
-add_subdirectory(envs)
-add_subdirectory(hdc)
-add_subdirectory(replay)
-add_subdirectory(agents)
-add_subdirectory(run)
-add_subdirectory(experiment)
-add_subdirectory(cli)
+# A build may take only some folders' tests: the fuzz preset, whose sanitized build CI runs
+# beside the release suite, takes the HDC kernels' and the command's.
+set(HDRL_TEST_FOLDERS core envs hdc replay agents run experiment cli
+    CACHE STRING "The folders of tests/ whose tests are built")
+foreach(folder ${HDRL_TEST_FOLDERS})
+  add_subdirectory(${folder})
+endforeach()

@@ -36,7 +36,7 @@ using testing::run_hdrl;
 constexpr long long kEpisodes = 60;
 const std::vector<std::string> kRun{
     "train",  "--algo", "bqhd",  "--env",  "CartPole-v1", "--episodes", std::to_string(kEpisodes),
-    "--seed", "3",      "--set", "dim=512"};
+    "--seed", "3",      "--set", "dim=128"};
 
 std::string joined(const std::vector<std::string>& words) {
   std::string line;
@@ -179,15 +179,15 @@ TEST_F(CheckpointCommand, FineTunesFromAnotherRunsAgentOfTheSameAlgorithmAndShap
     return run_hdrl("train " + settings + " --env CartPole-v1 --episodes 3 --init-from " +
                     out("whole") + " --out " + out(name));
   };
-  const auto tuned = fine_tune("--algo bqhd --set dim=512", "tuned");
+  const auto tuned = fine_tune("--algo bqhd --set dim=128", "tuned");
   ASSERT_EQ(tuned.exit_code, 0) << tuned.output;
   EXPECT_THAT(tuned.output, HasSubstr("starting from the agent of " + out("whole")));
   const auto other_algorithm = fine_tune("--algo qhd", "qhd");
   EXPECT_EQ(other_algorithm.exit_code, 1);
   EXPECT_THAT(other_algorithm.output, HasSubstr("its agent is bqhd, this run's is qhd"));
-  const auto other_shape = fine_tune("--algo bqhd --set dim=256", "small");
+  const auto other_shape = fine_tune("--algo bqhd --set dim=64", "small");
   EXPECT_EQ(other_shape.exit_code, 1);
-  EXPECT_THAT(other_shape.output, HasSubstr("encoder Theta is 4 x 512 where 4 x 256 is expected"));
+  EXPECT_THAT(other_shape.output, HasSubstr("encoder Theta is 4 x 128 where 4 x 64 is expected"));
 }
 
 // A damaged checkpoint, and what the command says of it.

@@ -139,13 +139,18 @@ TEST_P(ExportCommand, AFloatExportEvaluatedAsALibraryPlaysTheAgentsEpisodes) {
             evaluated_episodes("--checkpoint " + out("run"), "agent"));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Agents, ExportCommand,
-    ::testing::Values(TrainedAgent{"Bqhd", "--algo bqhd --episodes 40 --seed 2 --set dim=512"},
-                      TrainedAgent{"BdqnWithPrior",
-                                   "--algo bdqn --episodes 25 --seed 2 --set prior_scale=3"},
-                      TrainedAgent{"Ddqn", "--algo ddqn --episodes 40 --seed 2"}),
-    [](const auto& test) { return std::string(test.param.name); });
+// The DQNs where this build has them (configured with HDRL_WITH_TORCH).
+std::vector<TrainedAgent> trained_agents() {
+  std::vector<TrainedAgent> agents{{"Bqhd", "--algo bqhd --episodes 40 --seed 2 --set dim=512"}};
+  if (HDRL_WITH_TORCH) {
+    agents.push_back({"BdqnWithPrior", "--algo bdqn --episodes 25 --seed 2 --set prior_scale=3"});
+    agents.push_back({"Ddqn", "--algo ddqn --episodes 40 --seed 2"});
+  }
+  return agents;
+}
+
+INSTANTIATE_TEST_SUITE_P(Agents, ExportCommand, ::testing::ValuesIn(trained_agents()),
+                         [](const auto& test) { return std::string(test.param.name); });
 
 class ExportErrors : public testing::ScratchDirectoryTest {};
 
