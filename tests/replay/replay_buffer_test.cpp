@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <set>
-#include <tuple>
 #include <vector>
 
 #include "hdrl/error.hpp"
@@ -210,11 +209,13 @@ TEST(ReplayBuffer, PerEpisodeDrawWithoutStartEpisodeKeepsTheFirstMask) {
 }
 
 TEST(ReplayBuffer, RejectsSizesThatAreNotPositive) {
-  const std::tuple<int, int, int> sizes[] = {{0, 2, 1}, {4, 0, 1}, {4, 2, 0}, {-1, 2, 1}};
-  for (const auto& [capacity, observation, members] : sizes) {
-    EXPECT_THAT([&] { ReplayBuffer(capacity, observation, members, 1.0); },
+  struct Sizes {
+    int capacity, observation, members;
+  };
+  for (const Sizes size : {Sizes{0, 2, 1}, Sizes{4, 0, 1}, Sizes{4, 2, 0}, Sizes{-1, 2, 1}}) {
+    EXPECT_THAT([&] { ReplayBuffer(size.capacity, size.observation, size.members, 1.0); },
                 ThrowsMessage<Error>(HasSubstr("replay buffer needs positive sizes")))
-        << capacity << " " << observation << " " << members;
+        << size.capacity << " " << size.observation << " " << size.members;
   }
 }
 
