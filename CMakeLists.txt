@@ -43,9 +43,25 @@ if(HDRL_NATIVE)
   target_compile_options(hdrl_arch INTERFACE -march=native -Wno-uninitialized
                                              -Wno-maybe-uninitialized)
 endif()
+# Both for building our code only: a library of ours, installed, passes neither to its users.
+set(hdrl_own_code $<BUILD_INTERFACE:hdrl_warnings> $<BUILD_INTERFACE:hdrl_arch>)
+
+# The installed layout, which the build tree mirrors (bin/, share/hdrl/): programs find their
+# data and the DQN plugin relative to their own file, so that no build path is compiled in.
+include(GNUInstallDirs)
+file(RELATIVE_PATH HDRL_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/hdrl)
+file(RELATIVE_PATH HDRL_PLUGINS_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/hdrl)
+set(HDRL_PLUGINS_INSTALL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/hdrl)
+cmake_path(ABSOLUTE_PATH HDRL_DATA_FROM_BIN BASE_DIRECTORY ${PROJECT_BINARY_DIR}/bin NORMALIZE
+           OUTPUT_VARIABLE build_data_dir)
+file(MAKE_DIRECTORY ${build_data_dir})
+foreach(data experiments configs scripts)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${data} ${build_data_dir}/${data} SYMBOLIC)
+endforeach()
 
 add_subdirectory(src)
 add_subdirectory(examples)
+include(cmake/install.cmake)
 
 if(HDRL_BUILD_TESTS)
   enable_testing()

@@ -19,6 +19,7 @@ packages=(
   libopenblas0-openmp            # LibTorch's BLAS: without it libblas.so.3 is the reference one,
                                  # several times slower (and its threads follow OpenMP's)
   python3 python3-matplotlib     # learning-curve plots
+  pkgconf                        # pkg-config, which the suite runs on the installed hdrl.pc
 )
 
 missing=()

@@ -12,11 +12,12 @@ add_executable(hdrl
   export_command.cpp
   experiment_command.cpp)
 target_link_libraries(hdrl PRIVATE hdrl::hdrl CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
-  hdrl_warnings hdrl_arch)
+  ${hdrl_own_code})
 # build/<preset>/bin/hdrl: the one path the README and the scripts use.
 set_target_properties(hdrl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-# `hdrl experiment` finds its experiment files and plot script in this source tree, and plots
+# `hdrl experiment` finds its experiment files and plot script in share/hdrl beside its bin/ (in
+# the build tree, links to the sources' experiments/, configs/ and scripts/), and plots
 # with a python3 that has matplotlib: Debian's (python3-matplotlib) when another python3 comes
 # first on PATH without it. HDRL_PYTHON in the environment overrides it at run time.
 set(HDRL_PYTHON "python3" CACHE STRING "python3 with matplotlib, for hdrl experiment's plots")
@@ -28,5 +29,5 @@ foreach(candidate /usr/bin/python3 python3)
     break()
   endif()
 endforeach()
-target_compile_definitions(hdrl PRIVATE HDRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+target_compile_definitions(hdrl PRIVATE HDRL_DATA_FROM_BIN="${HDRL_DATA_FROM_BIN}"
                                         HDRL_PYTHON="${HDRL_PYTHON}")

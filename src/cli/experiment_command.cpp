@@ -34,6 +34,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// share/hdrl of the installation (or build tree) this hdrl runs from.
+fs::path data_directory() {
+  return (fs::read_symlink("/proc/self/exe").parent_path() / HDRL_DATA_FROM_BIN).lexically_normal();
+}
+
 struct ExperimentArgs {
   std::string name;
   bool quick = false;
@@ -43,7 +48,7 @@ struct ExperimentArgs {
   std::vector<std::string> algos;
   std::vector<std::string> envs;
   std::string out;
-  std::string experiments = HDRL_SOURCE_DIR "/experiments";
+  std::string experiments = (data_directory() / "experiments").string();
   bool plot = true;
   bool finished_only = false;
   std::vector<std::string> merge;
@@ -99,8 +104,14 @@ void run_with_progress(const std::vector<Trial>& pending, std::size_t finished_b
 void plot(const fs::path& out) {
   const char* configured = std::getenv("HDRL_PYTHON");
   const std::string python = configured ? configured : HDRL_PYTHON;
-  const std::string script = HDRL_SOURCE_DIR "/scripts/plot_experiment.py";
-  const std::string command = fmt::format("'{}' '{}' '{}'", python, script, out.string());
+  const fs::path script = data_directory() / "scripts" / "plot_experiment.py";
+  if (!fs::exists(script)) {
+    throw Error(fmt::format("cannot plot: no plot script at {} (this hdrl was moved out of its "
+                            "installation); the aggregate CSV and JSON are written, pass "
+                            "--no-plot to skip the plots",
+                            script.string()));
+  }
+  const std::string command = fmt::format("'{}' '{}' '{}'", python, script.string(), out.string());
   if (std::system(command.c_str()) != 0) {
     throw Error(fmt::format("plotting failed ({}); the aggregate CSV and JSON are written. It "
                             "needs matplotlib (Debian: python3-matplotlib); set HDRL_PYTHON to "

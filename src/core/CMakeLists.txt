@@ -1,9 +1,17 @@
 add_library(hdrl_core STATIC rng.cpp config.cpp json_line.cpp)
-target_include_directories(hdrl_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(hdrl_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The public headers are C++20: a project that links hdrl compiles as C++20 at least.
+target_compile_features(hdrl_core PUBLIC cxx_std_20)
+# A native build's Eigen objects are laid out for the host's vector width, so a project that
+# links the installed libraries compiles their headers for the same instruction set.
+if(HDRL_NATIVE)
+  target_compile_options(hdrl_core INTERFACE $<INSTALL_INTERFACE:-march=native>)
+endif()
 target_link_libraries(hdrl_core
   PUBLIC nlohmann_json::nlohmann_json
   PUBLIC fmt::fmt
-  PRIVATE tomlplusplus::tomlplusplus hdrl_warnings hdrl_arch)
+  PRIVATE tomlplusplus::tomlplusplus ${hdrl_own_code})
 # The generator's floats must be numpy's to the last bit (environment resets are Gymnasium's):
 # with -march=native GCC would otherwise fuse uniform()'s scale and shift into one FMA.
 set_source_files_properties(rng.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

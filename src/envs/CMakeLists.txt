@@ -16,7 +16,7 @@ add_library(hdrl_envs STATIC
 # LunarLander's physics; only this library sees Box2D (its headers stay out of include/hdrl).
 find_package(box2d 2.4 REQUIRED)
 target_link_libraries(hdrl_envs PUBLIC hdrl_core
-  PRIVATE nlohmann_json::nlohmann_json fmt::fmt box2d::box2d hdrl_warnings hdrl_arch)
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt box2d::box2d ${hdrl_own_code})
 target_compile_options(hdrl_envs PRIVATE -ffp-contract=off -fno-fast-math)
 # Python's x**2 in Acrobot's dynamics calls libm's pow(x, 2.0), which rounds differently from
 # x*x for some x; GCC folds pow(x, 2.0) into x*x unless pow is not treated as a builtin.

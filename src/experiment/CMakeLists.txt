@@ -4,4 +4,4 @@ add_library(hdrl_experiment STATIC experiment_spec.cpp statistics.cpp aggregate.
   aggregate_json.cpp merge_aggregates.cpp resume.cpp run_progress.cpp child_processes.cpp
   trial_runner.cpp)
 target_link_libraries(hdrl_experiment PUBLIC hdrl_core hdrl_run nlohmann_json::nlohmann_json
-  PRIVATE hdrl_envs fmt::fmt tomlplusplus::tomlplusplus hdrl_warnings hdrl_arch)
+  PRIVATE hdrl_envs fmt::fmt tomlplusplus::tomlplusplus ${hdrl_own_code})

@@ -262,8 +262,9 @@ ExperimentSpec load_experiment(const fs::path& directory, const std::string& nam
   const fs::path path = directory / (name + ".toml");
   if (!is_plain_name(name) || !fs::is_regular_file(path)) {
     const auto known = experiment_names(directory);
-    throw Error(fmt::format("no experiment '{}' (experiments: {})", name,
-                            known.empty() ? "none found" : fmt::format("{}", fmt::join(known, ", "))));
+    throw Error(fmt::format("no experiment '{}' in {} (experiments there: {})", name,
+                            directory.string(),
+                            known.empty() ? "none" : fmt::format("{}", fmt::join(known, ", "))));
   }
   toml::table table;
   try {

@@ -3,4 +3,4 @@ add_library(hdrl_run STATIC train_loop.cpp task_defaults.cpp run_recorder.cpp ma
   recorded_training.cpp evaluation.cpp checkpoint_file.cpp training_checkpoint.cpp
   greedy_policy.cpp act_on_lines.cpp)
 target_link_libraries(hdrl_run PUBLIC hdrl_core hdrl_envs hdrl_agents nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt ZLIB::ZLIB hdrl_warnings hdrl_arch)
+  PRIVATE fmt::fmt ZLIB::ZLIB ${hdrl_own_code})

@@ -7,22 +7,23 @@ if(HDRL_WITH_TORCH)
   # hdrl_dqn: the agent itself, for the plugin and for the tests and benchmarks that use
   # DqnAgent directly. Position-independent, with the libraries it needs, to go into the module.
   add_library(hdrl_dqn STATIC dqn_agent.cpp)
-  target_link_libraries(hdrl_dqn PUBLIC hdrl_off_policy PRIVATE torch fmt::fmt hdrl_warnings hdrl_arch)
+  target_link_libraries(hdrl_dqn PUBLIC hdrl_off_policy PRIVATE torch fmt::fmt ${hdrl_own_code})
   set_target_properties(hdrl_dqn hdrl_replay hdrl_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
   add_library(hdrl_dqn_plugin MODULE dqn_plugin.cpp)
-  target_link_libraries(hdrl_dqn_plugin PRIVATE hdrl_dqn hdrl_warnings hdrl_arch)
+  target_link_libraries(hdrl_dqn_plugin PRIVATE hdrl_dqn ${hdrl_own_code})
   set_target_properties(hdrl_dqn_plugin PROPERTIES PREFIX "lib"
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
   add_library(hdrl_dqn_factory STATIC dqn_loader.cpp)
   target_compile_definitions(hdrl_dqn_factory PRIVATE
     HDRL_DQN_PLUGIN_NAME="$<TARGET_FILE_NAME:hdrl_dqn_plugin>"
-    HDRL_DQN_PLUGIN_PATH="$<TARGET_FILE:hdrl_dqn_plugin>")
+    HDRL_DQN_PLUGIN_FROM_BIN="${HDRL_PLUGINS_FROM_BIN}"
+    HDRL_DQN_PLUGIN_INSTALL_DIR="${HDRL_PLUGINS_INSTALL_DIR}")
   target_link_libraries(hdrl_dqn_factory PUBLIC hdrl_core PRIVATE fmt::fmt ${CMAKE_DL_LIBS}
-    hdrl_warnings hdrl_arch)
+    ${hdrl_own_code})
   add_dependencies(hdrl_dqn_factory hdrl_dqn_plugin)
 else()
   add_library(hdrl_dqn_factory STATIC dqn_unavailable.cpp)
-  target_link_libraries(hdrl_dqn_factory PUBLIC hdrl_core PRIVATE hdrl_warnings hdrl_arch)
+  target_link_libraries(hdrl_dqn_factory PUBLIC hdrl_core PRIVATE ${hdrl_own_code})
 endif()
