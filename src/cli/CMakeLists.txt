@@ -10,14 +10,17 @@ add_executable(hdrl
   eval_command.cpp
   act_command.cpp
   export_command.cpp
-  experiment_command.cpp)
+  experiment_command.cpp
+  plot_command.cpp
+  plot_script.cpp)
 target_link_libraries(hdrl PRIVATE hdrl::hdrl CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   ${hdrl_own_code})
 # build/<preset>/bin/hdrl: the one path the README and the scripts use.
 set_target_properties(hdrl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-# `hdrl experiment` finds its experiment files and plot script in share/hdrl beside its bin/ (in
-# the build tree, links to the sources' experiments/, configs/ and scripts/), and plots
+# `hdrl experiment` and `hdrl plot` find their experiment files and plot scripts in share/hdrl
+# beside its bin/ (in the build tree, links to the sources' experiments/, configs/ and scripts/),
+# and plot
 # with a python3 that has matplotlib: Debian's (python3-matplotlib) when another python3 comes
 # first on PATH without it. HDRL_PYTHON in the environment overrides it at run time.
 set(HDRL_PYTHON "python3" CACHE STRING "python3 with matplotlib, for hdrl experiment's plots")

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -27,17 +26,13 @@
 #include "hdrl/experiment/merge_aggregates.hpp"
 #include "hdrl/experiment/resume.hpp"
 #include "hdrl/experiment/trial_runner.hpp"
+#include "plot_script.hpp"
 #include "progress_line.hpp"
 
 namespace hdrl::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// share/hdrl of the installation (or build tree) this hdrl runs from.
-fs::path data_directory() {
-  return (fs::read_symlink("/proc/self/exe").parent_path() / HDRL_DATA_FROM_BIN).lexically_normal();
-}
 
 struct ExperimentArgs {
   std::string name;
@@ -68,8 +63,8 @@ std::string duration(double seconds) {
 }
 
 std::string status_text(const RunStatus& status) {
-  return fmt::format("{} done, {} running, {} left · {} elapsed · {}", status.done,
-                     status.running, status.left, duration(status.elapsed_seconds),
+  return fmt::format("{} done, {} running, {} left · {} elapsed · {}", status.done, status.running,
+                     status.left, duration(status.elapsed_seconds),
                      status.seconds_left
                          ? fmt::format("about {} left", duration(*status.seconds_left))
                          : "time left unknown until a trial finishes");
@@ -82,10 +77,10 @@ void run_with_progress(const std::vector<Trial>& pending, std::size_t finished_b
   const TrialEvents events{
       .finished =
           [&](const Trial& trial, int exit_code, double seconds, const RunStatus& status) {
-            line.print(fmt::format(
-                "[{}/{}] {} {} in {} · {}", status.done, status.total, label(trial),
-                exit_code == 0 ? "done" : fmt::format("FAILED (exit {})", exit_code),
-                duration(seconds), status_text(status)));
+            line.print(
+                fmt::format("[{}/{}] {} {} in {} · {}", status.done, status.total, label(trial),
+                            exit_code == 0 ? "done" : fmt::format("FAILED (exit {})", exit_code),
+                            duration(seconds), status_text(status)));
           },
       .tick = isatty(STDOUT_FILENO) == 1
                   ? std::function<void(const RunStatus&)>(
@@ -102,22 +97,8 @@ void run_with_progress(const std::vector<Trial>& pending, std::size_t finished_b
 }
 
 void plot(const fs::path& out) {
-  const char* configured = std::getenv("HDRL_PYTHON");
-  const std::string python = configured ? configured : HDRL_PYTHON;
-  const fs::path script = data_directory() / "scripts" / "plot_experiment.py";
-  if (!fs::exists(script)) {
-    throw Error(fmt::format("cannot plot: no plot script at {} (this hdrl was moved out of its "
-                            "installation); the aggregate CSV and JSON are written, pass "
-                            "--no-plot to skip the plots",
-                            script.string()));
-  }
-  const std::string command = fmt::format("'{}' '{}' '{}'", python, script.string(), out.string());
-  if (std::system(command.c_str()) != 0) {
-    throw Error(fmt::format("plotting failed ({}); the aggregate CSV and JSON are written. It "
-                            "needs matplotlib (Debian: python3-matplotlib); set HDRL_PYTHON to "
-                            "a python3 that has it, or pass --no-plot",
-                            command));
-  }
+  run_plot_script("plot_experiment.py", {out.string()},
+                  "The aggregate CSV and JSON are written; --no-plot skips the plots");
 }
 
 void print_results(const Aggregate& aggregate) {
@@ -143,9 +124,9 @@ void print_results(const Aggregate& aggregate) {
 // The trials to aggregate with --finished-only. None is an error unless earlier aggregates are
 // merged in.
 std::vector<Trial> trials_of_finished_configurations(const ExperimentSpec& spec,
-                                                  const std::vector<Trial>& trials,
-                                                  const std::vector<Trial>& pending,
-                                                  const fs::path& out, bool merging) {
+                                                     const std::vector<Trial>& trials,
+                                                     const std::vector<Trial>& pending,
+                                                     const fs::path& out, bool merging) {
   FinishedConfigurations finished = finished_configurations(trials, pending);
   if (finished.trials.empty() && !merging) {
     throw Error(fmt::format("no configuration of experiment '{}' has finished all its trials in {}",
@@ -220,8 +201,9 @@ void run(const ExperimentArgs& args) {
   Aggregate combined = aggregate(spec, results, args.quick);
   for (const std::string& earlier : args.merge) {
     const std::size_t before = combined.groups.size();
-    combined = merge_aggregates(spec, std::move(combined),
-                                only_algorithms(read_aggregate(earlier), args.merge_algos), earlier);
+    combined =
+        merge_aggregates(spec, std::move(combined),
+                         only_algorithms(read_aggregate(earlier), args.merge_algos), earlier);
     std::cout << fmt::format("merged {} configurations' results from {}\n",
                              combined.groups.size() - before, earlier);
   }
@@ -239,9 +221,9 @@ void add_experiment_command(CLI::App& app) {
   auto args = std::make_shared<ExperimentArgs>();
   auto* cmd = app.add_subcommand(
       "experiment", "Run one of the paper's tables or figures: every trial, the aggregate, plots");
-  cmd->add_option("name", args->name, "Experiment (a file NAME.toml in --experiments)")
-      ->required();
-  cmd->add_flag("--quick", args->quick, "A few seconds' size of the experiment (its [quick] table)");
+  cmd->add_option("name", args->name, "Experiment (a file NAME.toml in --experiments)")->required();
+  cmd->add_flag("--quick", args->quick,
+                "A few seconds' size of the experiment (its [quick] table)");
   cmd->add_option("--seeds", args->seeds,
                   "Seeds per configuration, from --first-seed on (default: the file's)");
   cmd->add_option("--first-seed", args->first_seed,

@@ -35,15 +35,14 @@ class InstalledPackage : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(scratch_); }
 
-  void SetUp() override {
-    ASSERT_EQ(install_.exit_code, 0) << install_.output;
-  }
+  void SetUp() override { ASSERT_EQ(install_.exit_code, 0) << install_.output; }
 
   static fs::path prefix() { return scratch_ / "prefix"; }
   // The flags this build was made with, for a project that links its libraries.
   static std::string compiler_settings() {
-    return std::string(" -DCMAKE_CXX_COMPILER=") + HDRL_CXX_COMPILER + " '-DCMAKE_CXX_FLAGS=" +
-           HDRL_CXX_FLAGS + "' '-DCMAKE_EXE_LINKER_FLAGS=" + HDRL_EXE_LINKER_FLAGS + "'";
+    return std::string(" -DCMAKE_CXX_COMPILER=") + HDRL_CXX_COMPILER +
+           " '-DCMAKE_CXX_FLAGS=" + HDRL_CXX_FLAGS +
+           "' '-DCMAKE_EXE_LINKER_FLAGS=" + HDRL_EXE_LINKER_FLAGS + "'";
   }
 
   static fs::path scratch_;
@@ -55,11 +54,10 @@ CommandResult InstalledPackage::install_;
 
 TEST_F(InstalledPackage, LetsAProjectOfItsOwnFindItAndTrainBqhdOnItsOwnEnvironment) {
   const fs::path build = scratch_ / "downstream";
-  const CommandResult configure =
-      run_command(std::string(HDRL_CMAKE_COMMAND) + " -S " +
-                  quoted(fs::path(HDRL_SOURCE_DIR) / "examples" / "downstream") + " -B " +
-                  quoted(build) + " -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=" +
-                  quoted(prefix()) + compiler_settings());
+  const CommandResult configure = run_command(
+      std::string(HDRL_CMAKE_COMMAND) + " -S " +
+      quoted(fs::path(HDRL_SOURCE_DIR) / "examples" / "downstream") + " -B " + quoted(build) +
+      " -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=" + quoted(prefix()) + compiler_settings());
   ASSERT_EQ(configure.exit_code, 0) << configure.output;
   const CommandResult compile =
       run_command(std::string(HDRL_CMAKE_COMMAND) + " --build " + quoted(build));
@@ -115,8 +113,7 @@ TEST_F(InstalledPackage, KeepsNoPathOfTheSourceOrBuildTreeInAnyInstalledFile) {
       if (!entry.is_regular_file()) continue;
       std::ifstream in(entry.path(), std::ios::binary);
       const std::string bytes{std::istreambuf_iterator<char>(in), {}};
-      EXPECT_EQ(bytes.find(tree), std::string::npos)
-          << entry.path() << " holds " << tree;
+      EXPECT_EQ(bytes.find(tree), std::string::npos) << entry.path() << " holds " << tree;
     }
   }
 }

@@ -30,8 +30,8 @@ std::vector<fs::path> candidates() {
   const fs::path executable = fs::read_symlink("/proc/self/exe", error);
   if (!error) {
     paths.push_back(executable.parent_path() / HDRL_DQN_PLUGIN_NAME);
-    paths.push_back(
-        (executable.parent_path() / HDRL_DQN_PLUGIN_FROM_BIN / HDRL_DQN_PLUGIN_NAME).lexically_normal());
+    paths.push_back((executable.parent_path() / HDRL_DQN_PLUGIN_FROM_BIN / HDRL_DQN_PLUGIN_NAME)
+                        .lexically_normal());
   }
   paths.push_back(fs::path(HDRL_DQN_PLUGIN_INSTALL_DIR) / HDRL_DQN_PLUGIN_NAME);
   return paths;
@@ -53,9 +53,10 @@ Factory load_factory() {
   }
   std::vector<std::string> looked;
   for (const fs::path& path : paths) looked.push_back(path.string());
-  throw Error(fmt::format("cannot load the DQN agents: no usable {} at {} (set HDRL_DQN_PLUGIN "
-                          "to the plugin's file){}",
-                          HDRL_DQN_PLUGIN_NAME, fmt::join(looked, ", "), errors));
+  throw Error(
+      fmt::format("cannot load the DQN agents: no usable {} at {} (set HDRL_DQN_PLUGIN "
+                  "to the plugin's file){}",
+                  HDRL_DQN_PLUGIN_NAME, fmt::join(looked, ", "), errors));
 }
 
 }  // namespace
