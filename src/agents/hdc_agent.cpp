@@ -40,8 +40,7 @@ void HdcAgent::encode_latest(std::span<const float> observation) {
 void HdcAgent::member_q_values(int member, std::span<const float> observation,
                                std::span<float> q) {
   encode_latest(observation);
-  const Vector values = ensemble_.member_q_values(member, cached_features_.row(0));
-  std::copy(values.begin(), values.end(), q.begin());
+  ensemble_.member_q_values(member, cached_features_.row(0), q);
 }
 
 void HdcAgent::on_stored(int slot, const Transition& transition) {

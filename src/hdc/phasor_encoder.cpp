@@ -43,16 +43,21 @@ void PhasorEncoder::encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix&
     throw Error(
         fmt::format("encoder expects states of size {}, got {}", theta_.rows(), states.cols()));
   }
+  const Eigen::Index rows = states.rows();
   const Eigen::Index d = theta_.cols();
+  // One scratch for every batch size (acting's one row, training's 2B), grown and never shrunk:
+  // resizing it between the two would allocate on every call.
+  if (phases_.rows() < rows) phases_.resize(rows, d);
+  auto phases = phases_.topRows(rows);
   if (has_one_nonzero_at_most_per_row(states)) {
-    scale_nonzero_rows(states);
+    scale_nonzero_rows(states, phases);
   } else {
-    phases_.noalias() = states * theta_;
+    phases.noalias() = states * theta_;
   }
-  phases_.rowwise() += bias_;
-  features.resize(states.rows(), 2 * d);
-  features.leftCols(d) = phases_.array().cos();
-  features.rightCols(d) = phases_.array().sin();
+  phases.rowwise() += bias_;
+  features.resize(rows, 2 * d);
+  features.leftCols(d) = phases.array().cos();
+  features.rightCols(d) = phases.array().sin();
 }
 
 bool PhasorEncoder::has_one_nonzero_at_most_per_row(const Eigen::Ref<const RowMatrix>& states) {
@@ -65,12 +70,13 @@ bool PhasorEncoder::has_one_nonzero_at_most_per_row(const Eigen::Ref<const RowMa
 // on the blocked product, whose summation order a row-by-row sum would not reproduce.
 // "Nonzero" is `!= 0` here as in the count above, so a NaN is the row's nonzero entry and its
 // phases come out NaN, as the product's would.
-void PhasorEncoder::scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states) const {
-  phases_.setZero(states.rows(), theta_.cols());
+void PhasorEncoder::scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states,
+                                       Eigen::Ref<RowMatrix> phases) const {
+  phases.setZero();
   for (Eigen::Index b = 0; b < states.rows(); ++b) {
     const auto row = states.row(b);
     const auto nonzero = std::find_if(row.begin(), row.end(), [](float v) { return v != 0.0F; });
-    if (nonzero != row.end()) phases_.row(b) = *nonzero * theta_.row(nonzero - row.begin());
+    if (nonzero != row.end()) phases.row(b) = *nonzero * theta_.row(nonzero - row.begin());
   }
 }
 

@@ -39,11 +39,13 @@ void StackedEnsemble::q_values(const RowMatrix& features, RowMatrix& out) const 
   out *= 1.0F / static_cast<float>(dim_);
 }
 
-Vector StackedEnsemble::member_q_values(int member,
-                                        const Eigen::Ref<const Eigen::RowVectorXf>& feature) const {
-  Vector q(actions_);
-  for (int a = 0; a < actions_; ++a) q(a) = weights_.row(row(member, a)).dot(feature);
-  return q / static_cast<float>(dim_);
+void StackedEnsemble::member_q_values(int member,
+                                      const Eigen::Ref<const Eigen::RowVectorXf>& feature,
+                                      std::span<float> q) const {
+  for (int a = 0; a < actions_; ++a) {
+    q[static_cast<std::size_t>(a)] =
+        weights_.row(row(member, a)).dot(feature) / static_cast<float>(dim_);
+  }
 }
 
 void StackedEnsemble::td_update(const EncodedBatch& batch, float learning_rate, float gamma) {

@@ -86,9 +86,15 @@ void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
   out.masks.resize(batch_size, members_);
   sampled_.resize(count);
   for (auto& index : sampled_) index = static_cast<int>(rng.integers(0, size_));
-  std::stable_sort(sampled_.begin(), sampled_.end(), [this](int left, int right) {
+  // Grouped by action, each group in the order drawn: an insertion sort, which is stable like
+  // std::stable_sort and gives its order, but needs no buffer (a training step allocates
+  // nothing), and a minibatch is a few dozen slots.
+  const auto by_action = [this](int left, int right) {
     return actions_[static_cast<std::size_t>(left)] < actions_[static_cast<std::size_t>(right)];
-  });
+  };
+  for (auto next = sampled_.begin(); next != sampled_.end(); ++next) {
+    std::rotate(std::upper_bound(sampled_.begin(), next, *next, by_action), next, next + 1);
+  }
   out.slots.assign(sampled_.begin(), sampled_.end());
   for (int b = 0; b < batch_size; ++b) {
     const int index = sampled_[static_cast<std::size_t>(b)];

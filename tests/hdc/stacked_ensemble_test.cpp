@@ -104,8 +104,11 @@ TEST(StackedEnsemble, OneSubModelsQValuesMatchTheStackedOnes) {
   RowMatrix q;
   f.ensemble.q_values(f.features, q);
   for (int i = 0; i < kMembers; ++i) {
-    const Vector member = f.ensemble.member_q_values(i, f.features.row(2));
-    for (int a = 0; a < kActions; ++a) EXPECT_NEAR(member(a), q(2, f.ensemble.row(i, a)), 1e-6);
+    std::vector<float> member(kActions);
+    f.ensemble.member_q_values(i, f.features.row(2), member);
+    for (int a = 0; a < kActions; ++a) {
+      EXPECT_NEAR(member[static_cast<std::size_t>(a)], q(2, f.ensemble.row(i, a)), 1e-6);
+    }
   }
 }
 

@@ -37,7 +37,8 @@ class PhasorEncoder {
 
  private:
   static bool has_one_nonzero_at_most_per_row(const Eigen::Ref<const RowMatrix>& states);
-  void scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states) const;
+  void scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states,
+                          Eigen::Ref<RowMatrix> phases) const;
 
   RowMatrix theta_;
   Eigen::RowVectorXf bias_;

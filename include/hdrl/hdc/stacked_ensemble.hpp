@@ -43,8 +43,10 @@ class StackedEnsemble {
 
   // Eq. 5 for every (sub-model, action) pair: out is B x (m*k), column row(i, a).
   void q_values(const RowMatrix& features, RowMatrix& out) const;
-  // Eq. 5 for one sub-model and one encoded state (1 x 2D): its m action values.
-  Vector member_q_values(int member, const Eigen::Ref<const Eigen::RowVectorXf>& feature) const;
+  // Eq. 5 for one sub-model and one encoded state (1 x 2D): its m action values, into q (m long),
+  // so that acting allocates nothing.
+  void member_q_values(int member, const Eigen::Ref<const Eigen::RowVectorXf>& feature,
+                       std::span<float> q) const;
 
   // Eq. 4 for all sub-models at once, each against its own delayed copy:
   // M_{i,a_b} += eta * mask_{b,i} * (q_{b,i} - qhat_{b,i}) * S_b, summed over the minibatch,
