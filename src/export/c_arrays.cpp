@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "hdrl/error.hpp"
+
 namespace hdrl::c_export {
 namespace {
 
@@ -33,6 +35,12 @@ std::string c_array(const char* type, const std::string& name, std::span<const V
 
 }  // namespace
 
+void require_finite_values(std::span<const float> values, const char* what) {
+  if (!std::ranges::all_of(values, [](float v) { return std::isfinite(v); })) {
+    throw Error(fmt::format("the agent's {} holds a value that is not finite", what));
+  }
+}
+
 std::string float_array(const std::string& name, std::span<const float> values) {
   return c_array("float", name, values);
 }
@@ -57,8 +65,8 @@ std::string weight_arrays(const std::vector<std::span<const float>>& rows,
     scales.push_back(scale);
     for (const float w : row) quantised.push_back(static_cast<int>(std::lround(w / scale)));
   }
-  return float_array("row_scale", scales) + c_array("signed char", "weights",
-                                                    std::span<const int>(quantised));
+  return float_array("row_scale", scales) +
+         c_array("signed char", "weights", std::span<const int>(quantised));
 }
 
 std::string weight_term(const std::string& index, ExportPrecision precision) {

@@ -11,6 +11,10 @@
 
 namespace hdrl::c_export {
 
+// Throws hdrl::Error unless every value is finite: C has no literal for NaN or infinity, and a
+// policy with one would act on garbage. `what` names the part: "the agent's WHAT holds ...".
+void require_finite_values(std::span<const float> values, const char* what);
+
 // `static const float NAME[N] = {...};` holding exactly these floats.
 std::string float_array(const std::string& name, std::span<const float> values);
 

@@ -3,20 +3,14 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
 #include <vector>
 
 #include "c_arrays.hpp"
-#include "hdrl/error.hpp"
+#include "hdrl/agents/agent_support.hpp"
 #include "model_source.hpp"
 
 namespace hdrl::c_export {
 namespace {
-
-void require_finite(const RowMatrix& matrix, const char* what) {
-  if (!matrix.allFinite())
-    throw Error(fmt::format("the agent's {} holds a value that is not finite", what));
-}
 
 std::span<const float> values_of(const RowMatrix& matrix) {
   return {matrix.data(), static_cast<std::size_t>(matrix.size())};
@@ -27,12 +21,9 @@ std::span<const float> values_of(const RowMatrix& matrix) {
 ModelSource hdc_model_source(const HdcAgent& agent, const CPolicyOptions& options) {
   const PhasorEncoder& encoder = agent.encoder();
   const StackedEnsemble& ensemble = agent.ensemble();
-  if (options.member && (*options.member < 0 || *options.member >= ensemble.members())) {
-    throw Error(fmt::format("sub-model {} is outside the ensemble's 0..{}", *options.member,
-                            ensemble.members() - 1));
-  }
-  require_finite(encoder.theta(), "encoder");
-  require_finite(ensemble.weights(), "model");
+  if (options.member) require_member(*options.member, ensemble.members());
+  require_finite_values(values_of(encoder.theta()), "encoder");
+  require_finite_values(values_of(ensemble.weights()), "model");
   // Row a * members + i: sub-model i's hypervector for action a; one sub-model alone is an
   // ensemble of one, and only its rows are exported.
   const int members = options.member ? 1 : ensemble.members();

@@ -3,12 +3,10 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
 #include <vector>
 
 #include "c_arrays.hpp"
-#include "hdrl/error.hpp"
+#include "hdrl/agents/agent_support.hpp"
 #include "model_source.hpp"
 
 namespace hdrl::c_export {
@@ -19,10 +17,7 @@ namespace {
 std::vector<const DenseNetwork*> exported_networks(const NetworkEnsemble& ensemble,
                                                    const CPolicyOptions& options) {
   const int members = static_cast<int>(ensemble.online.size());
-  if (options.member && (*options.member < 0 || *options.member >= members)) {
-    throw Error(
-        fmt::format("sub-model {} is outside the ensemble's 0..{}", *options.member, members - 1));
-  }
+  if (options.member) require_member(*options.member, members);
   std::vector<const DenseNetwork*> networks;
   for (const auto* group : {&ensemble.online, &ensemble.prior}) {
     if (group->empty()) continue;
@@ -50,10 +45,8 @@ ModelSource network_model_source(const NetworkEnsemble& ensemble, const CPolicyO
   std::vector<float> biases;
   for (const DenseNetwork* network : networks) {
     for (const DenseLayer& layer : *network) {
-      const bool finite =
-          std::ranges::all_of(layer.weight, [](float w) { return std::isfinite(w); }) &&
-          std::ranges::all_of(layer.bias, [](float b) { return std::isfinite(b); });
-      if (!finite) throw Error("the agent's networks hold a value that is not finite");
+      require_finite_values(layer.weight, "network");
+      require_finite_values(layer.bias, "network");
       for (int o = 0; o < layer.outputs; ++o) {
         rows.emplace_back(&layer.weight[static_cast<std::size_t>(o * layer.inputs)],
                           static_cast<std::size_t>(layer.inputs));
@@ -63,8 +56,8 @@ ModelSource network_model_source(const NetworkEnsemble& ensemble, const CPolicyO
   }
   std::size_t weight_count = 0;
   for (const auto row : rows) weight_count += row.size();
-  const int members = static_cast<int>(ensemble.prior.empty() ? networks.size()
-                                                              : networks.size() / 2);
+  const int members =
+      static_cast<int>(ensemble.prior.empty() ? networks.size() : networks.size() / 2);
   return {
       .observation_size = shape.front().inputs,
       .action_count = shape.back().outputs,
@@ -101,14 +94,13 @@ static void member_q(int member, const float *input, float *q) {{
   network_q(member, input, q);{add_prior}
 }}
 )",
-          fmt::arg("layers", shape.size()),
-          fmt::arg("widest", *std::ranges::max_element(outputs)),
+          fmt::arg("layers", shape.size()), fmt::arg("widest", *std::ranges::max_element(outputs)),
           fmt::arg("rows_per_network", rows.size() / networks.size()),
           fmt::arg("weights_per_network", weight_count / networks.size()),
-          fmt::arg("prior_scale", ensemble.prior.empty()
-                                      ? std::string()
-                                      : fmt::format("#define PRIOR_SCALE {:#}f\n",
-                                                    ensemble.prior_scale)),
+          fmt::arg("prior_scale",
+                   ensemble.prior.empty()
+                       ? std::string()
+                       : fmt::format("#define PRIOR_SCALE {:#}f\n", ensemble.prior_scale)),
           fmt::arg("inputs", int_array("layer_inputs", inputs)),
           fmt::arg("outputs", int_array("layer_outputs", outputs)),
           fmt::arg("weights", weight_arrays(rows, options.precision)),

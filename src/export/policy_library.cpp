@@ -23,8 +23,10 @@ PolicyLibrary::PolicyLibrary(const std::string& path, int observation_size, int 
     // RTLD_LOCAL: every export defines the same names, and two loaded side by side stay apart.
     : library_(dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
   if (library_ == nullptr) throw Error(fmt::format("cannot load '{}': {}", path, dlerror()));
-  const auto size = reinterpret_cast<int (*)()>(symbol(library_, path, "hdrl_policy_observation_size"));
-  const auto actions = reinterpret_cast<int (*)()>(symbol(library_, path, "hdrl_policy_action_count"));
+  const auto size =
+      reinterpret_cast<int (*)()>(symbol(library_, path, "hdrl_policy_observation_size"));
+  const auto actions =
+      reinterpret_cast<int (*)()>(symbol(library_, path, "hdrl_policy_action_count"));
   act_ = reinterpret_cast<int (*)(const float*)>(symbol(library_, path, "hdrl_policy_act"));
   if (size() != observation_size || actions() != action_count) {
     const int exported_size = size();

@@ -77,6 +77,8 @@ void ReplayBuffer::draw_mask(Pcg64& mask_rng, std::size_t slot) {
 
 void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
   if (size_ == 0) throw Error("cannot sample from an empty replay buffer");
+  if (batch_size <= 0)
+    throw Error(fmt::format("a minibatch needs a positive size, got {}", batch_size));
   const auto count = static_cast<std::size_t>(batch_size);
   out.states.resize(batch_size, observation_size_);
   out.next_states.resize(batch_size, observation_size_);

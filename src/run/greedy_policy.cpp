@@ -12,10 +12,7 @@ GreedyPolicy::GreedyPolicy(std::unique_ptr<Agent> trained, std::optional<int> me
   if (!member) return;
   member_owner_ = dynamic_cast<OffPolicyAgent*>(trained_.get());
   if (member_owner_ == nullptr) throw Error("this agent has no sub-models to choose one from");
-  if (*member < 0 || *member >= member_owner_->ensemble_size()) {
-    throw Error(fmt::format("sub-model {} is outside the ensemble's 0..{}", *member,
-                            member_owner_->ensemble_size() - 1));
-  }
+  require_member(*member, member_owner_->ensemble_size());
   member_ = *member;
 }
 

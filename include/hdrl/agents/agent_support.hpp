@@ -42,4 +42,11 @@ inline void require_observation(std::span<const float> observation, int expected
   require_finite(observation, "observation");
 }
 
+// Throws hdrl::Error for a sub-model index outside an ensemble of `members`.
+inline void require_member(int member, int members) {
+  if (member < 0 || member >= members) {
+    throw Error(fmt::format("sub-model {} is outside the ensemble's 0..{}", member, members - 1));
+  }
+}
+
 }  // namespace hdrl
