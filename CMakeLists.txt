@@ -14,6 +14,9 @@ option(HDRL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HDRL_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(HDRL_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 option(HDRL_WITH_TORCH "Build the DQN baselines (ddqn, tdqn, bdqn) on LibTorch" ON)
+include(python/find_dependencies.cmake)
+option(HDRL_BUILD_PYTHON "Build the Python module hdrl (pybind11; on when pybind11 is found)"
+       ${hdrl_python_found})
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
@@ -60,6 +63,9 @@ foreach(data experiments configs scripts)
 endforeach()
 
 add_subdirectory(src)
+if(HDRL_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(examples)
 include(cmake/install.cmake)
 

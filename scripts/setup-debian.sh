@@ -19,6 +19,8 @@ packages=(
   libopenblas0-openmp            # LibTorch's BLAS: without it libblas.so.3 is the reference one,
                                  # several times slower (and its threads follow OpenMP's)
   python3 python3-matplotlib     # learning-curve plots
+  pybind11-dev python3-dev       # the Python module hdrl
+  python3-numpy python3-pytest   # its arrays, and its tests
   pkgconf                        # pkg-config, which the suite runs on the installed hdrl.pc
 )
 

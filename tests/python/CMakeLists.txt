@@ -1,0 +1,19 @@
+# The Python module's tests (pytest), in a build that makes the module.
+if(NOT TARGET hdrl_python)
+  return()
+endif()
+
+# -p no:cacheprovider and no bytecode: the run writes nothing into the source tree. pytest exits
+# non-zero when it collects no test, so a suite that lost its tests fails.
+add_test(NAME python.pytest
+  COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
+set(test_environment
+  "PYTHONPATH=$<TARGET_FILE_DIR:hdrl_python>"
+  "PYTHONDONTWRITEBYTECODE=1"
+  "HDRL_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples/python"
+  "HDRL_COMMAND=$<TARGET_FILE:hdrl>")
+# The module runs in python3, not beside the DQN plugin as hdrl is: it is told where it is.
+if(HDRL_WITH_TORCH)
+  list(APPEND test_environment "HDRL_DQN_PLUGIN=${PROJECT_BINARY_DIR}/bin/libhdrl_dqn_plugin.so")
+endif()
+set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${test_environment}")
