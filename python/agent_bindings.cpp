@@ -95,7 +95,8 @@ void bind_agents(py::module_& module) {
                              [](const AgentHandle& handle) { return handle.spec.action_count; })
       .def_property_readonly("seed", [](const AgentHandle& handle) { return handle.spec.seed; })
       .def_property_readonly(
-          "config", [](const AgentHandle& handle) { return to_python(to_json(handle.spec.config)); },
+          "config",
+          [](const AgentHandle& handle) { return to_python(to_json(handle.spec.config)); },
           "Every hyperparameter, as summary.json records them.")
       .def(
           "act",
@@ -138,7 +139,8 @@ void bind_agents(py::module_& module) {
              "The settings that `hdrl train` applies for this environment and algorithm over the "
              "preset, as keywords for Agent: Agent(algo, n, k, **task_defaults(env, algo)).");
   module.def(
-      "algorithms", [] { return std::vector<std::string>(all_algorithms().begin(), all_algorithms().end()); },
+      "algorithms",
+      [] { return std::vector<std::string>(all_algorithms().begin(), all_algorithms().end()); },
       "Every algorithm's name.");
 }
 

@@ -24,8 +24,9 @@ Observation observation_from(py::handle value) {
   const FloatArray array = FloatArray::ensure(value);
   if (!array) {
     PyErr_Clear();
-    throw py::type_error(fmt::format("the environment's observation (a {}) is not an array of numbers",
-                                     Py_TYPE(value.ptr())->tp_name));
+    throw py::type_error(
+        fmt::format("the environment's observation (a {}) is not an array of numbers",
+                    Py_TYPE(value.ptr())->tp_name));
   }
   const std::span<const float> values = observation_values(array);
   return {values.begin(), values.end()};

@@ -49,7 +49,8 @@ void bind_envs(py::module_& module) {
       .def_property_readonly("dtype", [](const Box&) { return py::dtype::of<float>(); })
       .def_readonly("low", &Box::low)
       .def_readonly("high", &Box::high)
-      .def("__repr__", [](const Box& box) { return fmt::format("Box(shape=({},))", box.low.size()); });
+      .def("__repr__",
+           [](const Box& box) { return fmt::format("Box(shape=({},))", box.low.size()); });
 
   py::class_<Discrete>(module, "Discrete", "The action space: the actions 0 to n - 1.")
       .def_readonly("n", &Discrete::n)
@@ -76,7 +77,8 @@ void bind_envs(py::module_& module) {
                                   result.terminated, result.truncated, info_dict(result.info));
           },
           py::arg("action"), "(observation, reward, terminated, truncated, info)")
-      .def("close", [](EnvHandle&) {}, "Nothing to release; there for Gymnasium's API.");
+      .def(
+          "close", [](EnvHandle&) {}, "Nothing to release; there for Gymnasium's API.");
 
   module.def("make_env", &make_env_handle, py::arg("name"),
              "The registered environment `name`; keyword arguments are its options, as "

@@ -8,8 +8,9 @@
 #include "hdrl/error.hpp"
 
 PYBIND11_MODULE(hdrl, module) {
-  module.doc() = "Hyperdimensional reinforcement learning: hdrl's environments, agents and "
-                 "training loop.";
+  module.doc() =
+      "Hyperdimensional reinforcement learning: hdrl's environments, agents and "
+      "training loop.";
   module.attr("__version__") = HDRL_VERSION;
   module.attr("has_dqn") = hdrl::dqn_agents_built();
   pybind11::register_exception<hdrl::Error>(module, "Error", PyExc_ValueError);

@@ -35,9 +35,10 @@ PythonEnv::PythonEnv(py::object env) : env_(std::move(env)) {
   const py::object space = env_.attr("observation_space");
   const auto shape = space.attr("shape").cast<std::vector<std::size_t>>();
   if (shape.size() != 1) {
-    throw Error(fmt::format("the environment's observations have {} dimensions; hdrl's agents "
-                            "take vectors",
-                            shape.size()));
+    throw Error(
+        fmt::format("the environment's observations have {} dimensions; hdrl's agents "
+                    "take vectors",
+                    shape.size()));
   }
   const float infinity = std::numeric_limits<float>::infinity();
   observation_space_ = {.low = bound(space, "low", shape[0], -infinity),
@@ -47,14 +48,15 @@ PythonEnv::PythonEnv(py::object env) : env_(std::move(env)) {
 
 Observation PythonEnv::reset(std::optional<std::uint64_t> seed) {
   py::gil_scoped_acquire gil;
-  const py::object result = seed ? env_.attr("reset")(py::arg("seed") = *seed) : env_.attr("reset")();
+  const py::object result =
+      seed ? env_.attr("reset")(py::arg("seed") = *seed) : env_.attr("reset")();
   return observation_from(as_tuple(result, 2, "reset()", "(observation, info)")[0]);
 }
 
 StepResult PythonEnv::step(int action) {
   py::gil_scoped_acquire gil;
   const py::tuple result = as_tuple(env_.attr("step")(action), 5, "step()",
-                                   "(observation, reward, terminated, truncated, info)");
+                                    "(observation, reward, terminated, truncated, info)");
   StepResult step{.observation = observation_from(result[0]),
                   .reward = py::float_(result[1]).cast<double>(),
                   .terminated = py::bool_(result[2]).cast<bool>(),

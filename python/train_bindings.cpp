@@ -26,10 +26,10 @@ py::dict record_dict(const EpisodeRecord& record) {
 void require_same_shapes(const Env& env, const AgentSpec& agent) {
   const auto observation_size = static_cast<int>(env.observation_space().size());
   if (observation_size != agent.observation_size || env.action_space().n != agent.action_count) {
-    throw Error(fmt::format("the environment has observations of size {} and {} actions; the "
-                            "agent takes {} and {}",
-                            observation_size, env.action_space().n, agent.observation_size,
-                            agent.action_count));
+    throw Error(fmt::format(
+        "the environment has observations of size {} and {} actions; the "
+        "agent takes {} and {}",
+        observation_size, env.action_space().n, agent.observation_size, agent.action_count));
   }
 }
 
