@@ -27,3 +27,10 @@ set_target_properties(hdrl_python PROPERTIES OUTPUT_NAME hdrl)
 get_target_property(hdrl_libraries hdrl_all INTERFACE_LINK_LIBRARIES)
 set_target_properties(${hdrl_libraries} hdrl_off_policy hdrl_dqn_factory
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# `cmake --install` puts the module where that Python looks under the prefix: Debian's
+# dist-packages, which is on sys.path for the prefix /usr/local (PYTHONPATH for any other).
+set(HDRL_PYTHON_INSTALL_DIR
+    "${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where cmake --install puts the Python module, under the prefix")
+install(TARGETS hdrl_python LIBRARY DESTINATION ${HDRL_PYTHON_INSTALL_DIR})

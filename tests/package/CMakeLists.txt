@@ -7,6 +7,7 @@ if(CMAKE_CROSSCOMPILING)
   return()
 endif()
 hdrl_test(installed_package_test installed_package_test.cpp)
+target_link_libraries(installed_package_test PRIVATE fmt::fmt)
 target_compile_definitions(installed_package_test PRIVATE
   HDRL_BUILD_DIR="${PROJECT_BINARY_DIR}"
   HDRL_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
@@ -14,4 +15,6 @@ target_compile_definitions(installed_package_test PRIVATE
   HDRL_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   HDRL_CXX_FLAGS="${CMAKE_CXX_FLAGS}"
   HDRL_EXE_LINKER_FLAGS="${CMAKE_EXE_LINKER_FLAGS}"
-  HDRL_BUILD_HAS_DEBUG_INFO=$<IF:$<CONFIG:Debug,RelWithDebInfo>,1,0>)
+  HDRL_BUILD_HAS_DEBUG_INFO=$<IF:$<CONFIG:Debug,RelWithDebInfo>,1,0>
+  HDRL_PYTHON_MODULE_DIR="$<$<TARGET_EXISTS:hdrl_python>:${HDRL_PYTHON_INSTALL_DIR}>"
+  HDRL_PYTHON="${Python_EXECUTABLE}")

@@ -1,6 +1,7 @@
 // hdrl installed and used from outside: the tests install this build tree once into a scratch
 // prefix and build other projects against it, with CMake's find_package and with pkg-config.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -102,6 +103,26 @@ int main() {
   int steps = 1;
   while (!env->step(1).terminated) ++steps;
   EXPECT_EQ(run.output, "steps " + std::to_string(steps) + "\n");
+}
+
+TEST_F(InstalledPackage, PutsThePythonModuleWherePythonFindsItUnderThePrefix) {
+  if (std::string(HDRL_PYTHON_MODULE_DIR).empty())
+    GTEST_SKIP() << "this build has no Python module";
+  const fs::path module_dir = prefix() / HDRL_PYTHON_MODULE_DIR;
+  const CommandResult run = run_command(
+      "PYTHONPATH=" + quoted(module_dir) + " " + HDRL_PYTHON +
+      " -c \"import hdrl; print(hdrl.__file__); "
+      "print(' '.join(f'{v:.6f}' for v in hdrl.make_env('CartPole-v1').reset(seed=0)[0]))\"");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+
+  // The installed module, not the build tree's, and the library's own first observation.
+  std::string expected = module_dir.string() + "/hdrl.";
+  EXPECT_EQ(run.output.rfind(expected, 0), 0U) << run.output;
+  auto env = make_env("CartPole-v1");
+  std::string first;
+  for (const float value : env->reset(0))
+    first += fmt::format("{}{:.6f}", first.empty() ? "" : " ", value);
+  EXPECT_NE(run.output.find("\n" + first + "\n"), std::string::npos) << run.output;
 }
 
 // Debug information records the sources' paths by design; a release build's files hold none.
