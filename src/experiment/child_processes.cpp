@@ -53,8 +53,9 @@ pid_t spawn(const ChildCommand& command) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, command.log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(
+      &actions, STDOUT_FILENO, command.log.c_str(),
+      O_WRONLY | O_CREAT | (command.append_to_log ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   std::vector<std::string> owned{command.program.string()};
   owned.insert(owned.end(), command.arguments.begin(), command.arguments.end());

@@ -36,13 +36,16 @@ void run_trials(const fs::path& program, const std::vector<Trial>& pending,
     // Trials are deterministic, so one continued from its checkpoint, or started over, ends as
     // it would have.
     std::vector<std::string> arguments{"train", "--resume", directory.string()};
-    if (!has_resumable_checkpoint(out, trial)) {
+    const bool resumed = has_resumable_checkpoint(out, trial);
+    if (!resumed) {
       write_trial_identity(out, trial);
       arguments = trial.train_arguments();
-      arguments.insert(arguments.end(), {"--out", directory.string(), "--overwrite",
-                                         "--checkpoint-every", std::to_string(kTrialCheckpointEvery)});
+      arguments.insert(arguments.end(),
+                       {"--out", directory.string(), "--overwrite", "--checkpoint-every",
+                        std::to_string(kTrialCheckpointEvery)});
     }
-    commands.push_back({program, arguments, directory / "log.txt"});
+    // A resumed trial's log goes on after its earlier sittings', which say how it got there.
+    commands.push_back({program, arguments, directory / "log.txt", resumed});
   }
   RunProgress progress(pending, finished_before, jobs, Clock::now());
   std::vector<std::string> failures;

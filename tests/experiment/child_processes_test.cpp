@@ -67,6 +67,16 @@ TEST_F(ChildProcesses, WriteEachChildsOutputAndErrorsToItsLog) {
   EXPECT_EQ(read(dir_ / "log.txt"), "to stdout\nto stderr\n");
 }
 
+TEST_F(ChildProcesses, StartTheirLogAfreshUnlessToldToAppendToIt) {
+  write_file("fresh.txt", "an earlier run\n");
+  write_file("appended.txt", "an earlier run\n");
+  ChildCommand appending = shell("echo this run", "appended.txt");
+  appending.append_to_log = true;
+  run_children({shell("echo this run", "fresh.txt"), appending}, 1, {});
+  EXPECT_EQ(read(dir_ / "fresh.txt"), "this run\n");
+  EXPECT_EQ(read(dir_ / "appended.txt"), "an earlier run\nthis run\n");
+}
+
 TEST_F(ChildProcesses, RefuseNonPositiveJobs) {
   try {
     run_children({shell("exit 0")}, 0, {});

@@ -49,17 +49,19 @@ TEST_F(TrialRunner, RunsTheCommandWithEachTrialsArgumentsAndDirectory) {
   }
 }
 
-TEST_F(TrialRunner, ResumesATrialFromItsCheckpoint) {
+TEST_F(TrialRunner, ResumesATrialFromItsCheckpointAfterItsLogSoFar) {
   const Trial& trial = kTrials.front();
   write_trial_identity(dir_, trial);
   const fs::path directory = dir_ / trial.directory();
   testing::ScriptedEnv env(2);
   testing::ScriptedAgent agent;
   env.reset(0);
-  save_training_checkpoint(directory / kCheckpointFileName, nlohmann::json::object(), /*finished=*/false, {}, agent, env,
-                           nullptr);
+  save_training_checkpoint(directory / kCheckpointFileName, nlohmann::json::object(),
+                           /*finished=*/false, {}, agent, env, nullptr);
+  std::ofstream(directory / "log.txt") << "the first sitting's output\n";
   run_trials("/bin/echo", {trial}, 0, 1, dir_, {});
-  EXPECT_EQ(read(directory / "log.txt"), fmt::format("train --resume {}\n", directory.string()));
+  EXPECT_EQ(read(directory / "log.txt"),
+            fmt::format("the first sitting's output\ntrain --resume {}\n", directory.string()));
 }
 
 TEST_F(TrialRunner, RecordsTheIdentityThatARerunChecks) {

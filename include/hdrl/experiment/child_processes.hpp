@@ -15,7 +15,8 @@ namespace hdrl {
 struct ChildCommand {
   std::filesystem::path program;
   std::vector<std::string> arguments;  // without the program's name
-  std::filesystem::path log;           // stdout and stderr, truncated at the start
+  std::filesystem::path log;           // stdout and stderr
+  bool append_to_log = false;          // false: the log is truncated at the start
 };
 
 struct ChildEvents {
