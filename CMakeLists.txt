@@ -14,6 +14,15 @@ option(HDRL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HDRL_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(HDRL_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 option(HDRL_WITH_TORCH "Build the DQN baselines (ddqn, tdqn, bdqn) on LibTorch" ON)
+# Experiments across machines (mpirun -np P hdrl experiment ...); a sanitized build leaves MPI out,
+# whose library's allocations at exit the leak checker would report.
+find_package(MPI COMPONENTS CXX QUIET)
+set(hdrl_mpi_found OFF)
+if(MPI_CXX_FOUND AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(hdrl_mpi_found ON)
+endif()
+option(HDRL_WITH_MPI "Share an experiment's trials among the processes of an MPI job (Open MPI; on when found)"
+       ${hdrl_mpi_found})
 include(python/find_dependencies.cmake)
 option(HDRL_BUILD_PYTHON "Build the Python module hdrl (pybind11; on when pybind11 is found)"
        ${hdrl_python_found})

@@ -22,6 +22,7 @@ packages=(
   pybind11-dev python3-dev       # the Python module hdrl
   python3-numpy python3-pytest   # its arrays, and its tests
   pkgconf                        # pkg-config, which the suite runs on the installed hdrl.pc
+  openmpi-bin libopenmpi-dev     # experiments shared by the processes of an MPI job
 )
 
 missing=()

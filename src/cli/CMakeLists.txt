@@ -15,6 +15,16 @@ add_executable(hdrl
   plot_script.cpp)
 target_link_libraries(hdrl PRIVATE hdrl::hdrl CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   ${hdrl_own_code})
+if(HDRL_WITH_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "HDRL_WITH_MPI needs MPI: install Open MPI (Debian: openmpi-bin, "
+      "libopenmpi-dev; scripts/setup-debian.sh does), or configure with -DHDRL_WITH_MPI=OFF.")
+  endif()
+  target_sources(hdrl PRIVATE mpi_job.cpp)
+  target_link_libraries(hdrl PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(hdrl PRIVATE mpi_job_unavailable.cpp)
+endif()
 # build/<preset>/bin/hdrl: the one path the README and the scripts use.
 set_target_properties(hdrl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

@@ -2,6 +2,7 @@
 // NAME.toml), in parallel child processes, resumable, then the aggregate and the plots.
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <iterator>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -26,6 +28,7 @@
 #include "hdrl/experiment/merge_aggregates.hpp"
 #include "hdrl/experiment/resume.hpp"
 #include "hdrl/experiment/trial_runner.hpp"
+#include "mpi_job.hpp"
 #include "plot_script.hpp"
 #include "progress_line.hpp"
 
@@ -94,6 +97,51 @@ void run_with_progress(const std::vector<Trial>& pending, std::size_t finished_b
     throw;
   }
   line.finish();
+}
+
+// The experiment's pending trials shared by the processes of an MPI job (mpi_job.hpp), each
+// reporting the ones it ran. Returns whether this process goes on to aggregate: rank 0, once
+// every trial has finished; throws hdrl::Error there naming the trials that failed.
+bool run_in_job(MpiJob& job, const ExperimentSpec& spec, const std::vector<Trial>& trials,
+                const fs::path& out, bool quick) {
+  const std::vector<std::size_t> plan = job.share_plan([&] {
+    std::set<fs::path> pending;
+    for (const Trial& trial : pending_trials(trials, out)) pending.insert(trial.directory());
+    std::vector<std::size_t> indices;
+    for (std::size_t i = 0; i < trials.size(); ++i) {
+      if (pending.contains(trials[i].directory())) indices.push_back(i);
+    }
+    return indices;
+  });
+  if (job.is_root()) {
+    std::cout << fmt::format(
+                     "experiment {}{}: {} trials ({} finished before), shared by the {} processes "
+                     "of an MPI job, in {}\n",
+                     spec.name, quick ? " (quick)" : "", trials.size(), trials.size() - plan.size(),
+                     job.size(), out.string())
+              << std::flush;
+  }
+  const TrialEvents events{
+      .finished =
+          [&](const Trial& trial, int exit_code, double seconds, const RunStatus&) {
+            std::cout << fmt::format(
+                             "[rank {}] {} {} in {}\n", job.rank(), label(trial),
+                             exit_code == 0 ? "done" : fmt::format("FAILED (exit {})", exit_code),
+                             duration(seconds))
+                      << std::flush;
+          },
+      .tick = {}};
+  const std::vector<std::string> failures = job.run_shared(plan, [&](std::size_t index) {
+    try {
+      run_trials(fs::read_symlink("/proc/self/exe"), {trials[index]}, 0, 1, out, events);
+      return std::vector<std::string>{};
+    } catch (const Error& failed) {
+      return std::vector<std::string>{failed.what()};
+    }
+  });
+  if (!job.is_root()) return false;
+  if (!failures.empty()) throw Error(fmt::format("{}", fmt::join(failures, "\n")));
+  return true;
 }
 
 void plot(const fs::path& out) {
@@ -182,12 +230,22 @@ void run(const ExperimentArgs& args) {
   const fs::path out = !args.out.empty() ? fs::path(args.out) : default_out(spec, args.quick);
 
   const std::vector<Trial> trials = spec.trials();
+  const std::unique_ptr<MpiJob> job = MpiJob::join();
+  if (job) {
+    if (args.jobs) {
+      throw Error(
+          "--jobs: in an MPI job each process runs one trial at a time; start as many "
+          "processes as trials should run at once (mpirun -np P)");
+    }
+    if (!args.finished_only && !run_in_job(*job, spec, trials, out, args.quick)) return;
+    if (!job->is_root()) return;  // rank 0 alone aggregates and plots
+  }
   const std::vector<Trial> pending = pending_trials(trials, out);
   const std::vector<Trial> aggregated =
       args.finished_only
           ? trials_of_finished_configurations(spec, trials, pending, out, !args.merge.empty())
           : trials;
-  if (!args.finished_only) {
+  if (!args.finished_only && !job) {
     std::cout << fmt::format(
                      "experiment {}{}: {} trials ({} finished before), {} at a time, in {}\n",
                      spec.name, args.quick ? " (quick)" : "", trials.size(),

@@ -7,3 +7,8 @@ hdrl_test(export_command_test export_command_test.cpp)
 target_link_libraries(export_command_test PRIVATE fmt::fmt)
 target_compile_definitions(export_command_test PRIVATE HDRL_WITH_TORCH=$<BOOL:${HDRL_WITH_TORCH}>)
 hdrl_test(plot_command_test plot_command_test.cpp)
+# An experiment shared by the processes of an MPI job, in a build with MPI and its launcher.
+if(HDRL_WITH_MPI AND MPIEXEC_EXECUTABLE)
+  hdrl_test(experiment_mpi_test experiment_mpi_test.cpp)
+  target_compile_definitions(experiment_mpi_test PRIVATE HDRL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
