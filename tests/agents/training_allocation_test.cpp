@@ -18,15 +18,18 @@
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
-void count_one() {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-}
 }  // namespace
 
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kCountsAllocations = false;
 #else
 constexpr bool kCountsAllocations = true;
+
+namespace {
+void count_one() {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
 
 extern "C" {
 void* __libc_malloc(std::size_t size);

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <string>
 
 #include "../support/command.hpp"
@@ -66,12 +65,11 @@ TEST_F(InstalledPackage, LetsAProjectOfItsOwnFindItAndTrainBqhdOnItsOwnEnvironme
 
   const CommandResult run = run_command(quoted(build / "corridor"));
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  std::smatch final_average;
-  ASSERT_TRUE(std::regex_search(run.output, final_average,
-                                std::regex("final 20-episode average return: (-?[0-9.]+)")))
-      << run.output;
+  const std::string label = "final 20-episode average return: ";
+  const std::size_t found = run.output.find(label);
+  ASSERT_NE(found, std::string::npos) << run.output;
   // The corridor's best return is -7; a policy that never finds the end scores -30.
-  EXPECT_GE(std::stod(final_average[1]), -8.0) << run.output;
+  EXPECT_GE(std::stod(run.output.substr(found + label.size())), -8.0) << run.output;
 }
 
 TEST_F(InstalledPackage, GivesPkgConfigTheFlagsThatBuildAProgramWithItsLibraries) {
