@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hdrl/rng.hpp"
+#include "hdrl/scene.hpp"
 
 namespace hdrl {
 
@@ -56,6 +57,20 @@ class StateRestorable {
   ~StateRestorable() = default;
 };
 
+// The capability to be pictured: what the current state looks like, as shapes (scene.hpp). It
+// reads more than state() where the picture needs it (LunarLander's terrain and legs).
+class Drawable {
+ public:
+  // Throws hdrl::Error before the first reset, for an environment that has no state until then.
+  virtual Scene scene() const = 0;
+  // Steps per second of the environment's own time, as Gymnasium's render_fps: an animation
+  // that shows every step at this rate shows the motion at its speed.
+  virtual double frames_per_second() const = 0;
+
+ protected:
+  ~Drawable() = default;
+};
+
 class Env {
  public:
   virtual ~Env() = default;
@@ -75,6 +90,8 @@ class Env {
   virtual Observation current_observation() const = 0;
   // This environment's StateRestorable side, or nullptr if it cannot restore a state.
   virtual StateRestorable* restorable() { return nullptr; }
+  // This environment's Drawable side, or nullptr if it cannot be pictured.
+  virtual const Drawable* drawable() const { return nullptr; }
   // The generator that reset() continues, or nullptr for an environment that draws nothing.
   // Between two episodes it is all of an environment's future that its options do not fix: a
   // checkpoint saves it, and a resumed run restores it before its next reset().

@@ -12,6 +12,7 @@ add_library(hdrl_envs STATIC
   option_reader.cpp
   registry.cpp
   rollout.cpp
+  scene_shapes.cpp
   wrappers.cpp)
 # LunarLander's physics; only this library sees Box2D (its headers stay out of include/hdrl).
 find_package(box2d 2.4 REQUIRED)

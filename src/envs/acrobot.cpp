@@ -7,6 +7,7 @@
 #include "checks.hpp"
 #include "factories.hpp"
 #include "option_reader.hpp"
+#include "scene_shapes.hpp"
 
 namespace hdrl {
 namespace {
@@ -128,6 +129,31 @@ std::vector<double> Acrobot::state() const { return {state_.begin(), state_.end(
 void Acrobot::set_state(std::span<const double> state) {
   envs_detail::check_state_size(state, state_.size(), kName);
   std::copy(state.begin(), state.end(), state_.begin());
+}
+
+Scene Acrobot::scene() const {
+  constexpr double kLinkLength2 = 1.0;  // Gymnasium's LINK_LENGTH_2, which its dynamics never read
+  constexpr double kBound = kLinkLength1 + kLinkLength2 + 0.2;
+  constexpr double kMetresPerPixel = 2 * kBound / 500;  // Gymnasium's picture is 500 px wide
+  constexpr double kLinkHalfWidth = 0.1;
+  // Angles from straight down, counterclockwise: a link at angle a points along a - pi/2.
+  const double angles[2] = {state_[0] - kPi / 2, state_[0] + state_[1] - kPi / 2};
+  const double lengths[2] = {kLinkLength1, kLinkLength2};
+  Scene scene{.left = -kBound, .right = kBound, .bottom = -kBound, .top = kBound};
+  // The tip must rise above this line, one link length above the pivot.
+  scene.shapes.emplace_back(Polyline{.points = {{-kBound, 1.0}, {kBound, 1.0}},
+                                     .width = kMetresPerPixel,
+                                     .colour = envs_detail::kBlack});
+  Point joint{0.0, 0.0};
+  for (int link = 0; link < 2; ++link) {
+    scene.shapes.emplace_back(envs_detail::turned_box(joint, angles[link], 0.0, lengths[link],
+                                                      -kLinkHalfWidth, kLinkHalfWidth,
+                                                      Colour{0, 204, 204}));
+    scene.shapes.emplace_back(
+        Circle{.centre = joint, .radius = kLinkHalfWidth, .fill = envs_detail::kFlagYellow});
+    joint = envs_detail::turned_point(joint, angles[link], lengths[link], 0.0);
+  }
+  return scene;
 }
 
 Observation Acrobot::current_observation() const {

@@ -7,6 +7,7 @@
 #include "checks.hpp"
 #include "factories.hpp"
 #include "option_reader.hpp"
+#include "scene_shapes.hpp"
 
 namespace hdrl {
 namespace {
@@ -97,6 +98,32 @@ void CartPole::set_state(std::span<const double> state) {
   x_dot_ = state[1];
   theta_ = state[2];
   theta_dot_ = state[3];
+}
+
+Scene CartPole::scene() const {
+  // Gymnasium's sizes in its 600 px wide picture of the track, in metres.
+  constexpr double kMetresPerPixel = 2 * kXThreshold / 600;
+  constexpr double kTrackY = 100 * kMetresPerPixel;
+  constexpr double kCartHalfWidth = 25 * kMetresPerPixel, kCartHalfHeight = 15 * kMetresPerPixel;
+  constexpr double kAxleY = kTrackY + kCartHalfHeight / 2;
+  constexpr double kPoleHalfWidth = 5 * kMetresPerPixel;
+  constexpr double kPoleLength = 2 * kLength;
+  using envs_detail::kBlack;
+  Scene scene{
+      .left = -kXThreshold, .right = kXThreshold, .bottom = 0.0, .top = 400 * kMetresPerPixel};
+  scene.shapes.emplace_back(Polyline{.points = {{-kXThreshold, kTrackY}, {kXThreshold, kTrackY}},
+                                     .width = kMetresPerPixel,
+                                     .colour = kBlack});
+  scene.shapes.emplace_back(envs_detail::rectangle(x_ - kCartHalfWidth, x_ + kCartHalfWidth,
+                                                   kTrackY - kCartHalfHeight,
+                                                   kTrackY + kCartHalfHeight, kBlack));
+  // theta > 0 leans the pole toward +x: a clockwise turn.
+  scene.shapes.emplace_back(envs_detail::turned_box(
+      {x_, kAxleY}, -theta_, -kPoleHalfWidth, kPoleHalfWidth, -kPoleHalfWidth,
+      kPoleLength - kPoleHalfWidth, Colour{202, 152, 101}));
+  scene.shapes.emplace_back(
+      Circle{.centre = {x_, kAxleY}, .radius = kPoleHalfWidth, .fill = Colour{129, 132, 203}});
+  return scene;
 }
 
 Observation CartPole::current_observation() const {

@@ -9,6 +9,7 @@
 #include "factories.hpp"
 #include "hdrl/error.hpp"
 #include "option_reader.hpp"
+#include "scene_shapes.hpp"
 
 namespace hdrl {
 namespace {
@@ -45,6 +46,25 @@ StepResult Chain::step(int action) {
   furthest_ = std::max(furthest_, index_);
   const StepInfo info{.goal_reached = index_ == n_, .furthest_state = furthest_};
   return {current_observation(), reward, false, false, info};
+}
+
+Scene Chain::scene() const {
+  // State i sits at x = i, one unit apart.
+  constexpr double kStateRadius = 0.35, kAgentRadius = 0.22;
+  constexpr Colour kState{200, 200, 200}, kLeftEnd{230, 210, 150};
+  Scene scene{.left = 0.5, .right = n_ + 0.5, .bottom = -1.5, .top = 1.5};
+  scene.shapes.emplace_back(Polyline{
+      .points = {{1.0, 0.0}, {static_cast<double>(n_), 0.0}}, .width = 0.05, .colour = kState});
+  for (int i = 1; i <= n_; ++i) {
+    // The right end pays 1 (the goal's yellow), the left end 0.001 (a paler one).
+    const Colour fill = i == n_ ? envs_detail::kFlagYellow : i == 1 ? kLeftEnd : kState;
+    scene.shapes.emplace_back(
+        Circle{.centre = {static_cast<double>(i), 0.0}, .radius = kStateRadius, .fill = fill});
+  }
+  scene.shapes.emplace_back(Circle{.centre = {static_cast<double>(index_), 0.0},
+                                   .radius = kAgentRadius,
+                                   .fill = envs_detail::kAgentBlue});
+  return scene;
 }
 
 std::vector<double> Chain::state() const { return {static_cast<double>(index_)}; }

@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "checks.hpp"
 #include "factories.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/rng.hpp"
 #include "option_reader.hpp"
+#include "scene_shapes.hpp"
 
 namespace hdrl {
 namespace {
@@ -74,6 +76,36 @@ int DeepSea::right_action(int row, int column) const {
     throw Error(fmt::format("DeepSea-{} has no cell ({}, {})", n_, row, column));
   }
   return right_action_[static_cast<std::size_t>(row * n_ + column)];
+}
+
+Scene DeepSea::scene() const {
+  // Cell (row, column) is the unit square at x = column, y = n - 1 - row; the row below the
+  // grid, y in [-1, 0], is where the walk ends.
+  constexpr double kGridLine = 0.03, kAgentInset = 0.15;
+  constexpr Colour kReachable{200, 220, 240};
+  const auto n = static_cast<double>(n_);
+  Scene scene{.left = 0.0, .right = n, .bottom = -1.0, .top = n};
+  // After r steps the column is at most r: the reachable cells form a staircase.
+  Polygon reachable{.points = {{0.0, n}}, .fill = kReachable};
+  for (int row = 0; row < n_; ++row) {
+    reachable.points.push_back({row + 1.0, n - row});
+    reachable.points.push_back({row + 1.0, n - row - 1.0});
+  }
+  reachable.points.push_back({0.0, 0.0});
+  scene.shapes.emplace_back(std::move(reachable));
+  scene.shapes.emplace_back(envs_detail::rectangle(n - 1.0, n, 0.0, 1.0, envs_detail::kFlagYellow));
+  for (int i = 0; i <= n_; ++i) {
+    const double at = i;
+    scene.shapes.emplace_back(
+        Polyline{.points = {{at, 0.0}, {at, n}}, .width = kGridLine, .colour = envs_detail::kGrey});
+    scene.shapes.emplace_back(
+        Polyline{.points = {{0.0, at}, {n, at}}, .width = kGridLine, .colour = envs_detail::kGrey});
+  }
+  const double cell_bottom = n - 1.0 - row_;
+  scene.shapes.emplace_back(envs_detail::rectangle(
+      column_ + kAgentInset, column_ + 1.0 - kAgentInset, cell_bottom + kAgentInset,
+      cell_bottom + 1.0 - kAgentInset, envs_detail::kAgentBlue));
+  return scene;
 }
 
 std::vector<double> DeepSea::state() const {

@@ -14,6 +14,7 @@
 #include "hdrl/error.hpp"
 #include "lunar_lander_world.hpp"
 #include "option_reader.hpp"
+#include "scene_shapes.hpp"
 
 namespace hdrl {
 
@@ -221,6 +222,37 @@ std::vector<double> LunarLander::state() const {
 Observation LunarLander::current_observation() const {
   require_episode("current_observation");
   return episode_->observation;
+}
+
+Scene LunarLander::scene() const {
+  require_episode("scene");
+  constexpr double kChunkWidth = kW / (kChunks - 1);
+  constexpr double kFlagPole = 50 / kScale;
+  constexpr double kPixel = 1 / kScale;
+  constexpr Colour kBodyFill{128, 102, 230}, kBodyOutline{77, 77, 128};
+  Scene scene{
+      .left = 0.0, .right = kW, .bottom = 0.0, .top = kH, .background = envs_detail::kWhite};
+  // One polygon for the sky, where Gymnasium has one per chunk: adjacent smoothed polygons
+  // would leave faint seams.
+  Polygon sky{.points = {{0.0, kH}}, .fill = envs_detail::kBlack};
+  for (int i = 0; i < kChunks; ++i) sky.points.push_back({kChunkWidth * i, draws_.terrain_y[i]});
+  sky.points.push_back({kW, kH});
+  scene.shapes.emplace_back(std::move(sky));
+  for (std::vector<Point>& outline : episode_->world->body_outlines()) {
+    scene.shapes.emplace_back(
+        Polygon{.points = std::move(outline), .fill = kBodyFill, .outline = kBodyOutline});
+  }
+  // The helipad lies between the chunks' vertices around the middle.
+  for (const int vertex : {kChunks / 2 - 1, kChunks / 2 + 1}) {
+    const double x = kChunkWidth * vertex;
+    const double top = kHelipadY + kFlagPole;
+    scene.shapes.emplace_back(Polyline{
+        .points = {{x, kHelipadY}, {x, top}}, .width = kPixel, .colour = envs_detail::kWhite});
+    scene.shapes.emplace_back(
+        Polygon{.points = {{x, top}, {x, top - 10 * kPixel}, {x + 25 * kPixel, top - 5 * kPixel}},
+                .fill = envs_detail::kFlagYellow});
+  }
+  return scene;
 }
 
 void LunarLander::require_episode(const char* operation) const {

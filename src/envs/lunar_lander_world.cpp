@@ -138,6 +138,21 @@ void World::step() {
   world_.Step(static_cast<float>(1.0 / kFps), kVelocityIterations, kPositionIterations);
 }
 
+std::vector<std::vector<Point>> World::body_outlines() const {
+  std::vector<std::vector<Point>> outlines;
+  for (const b2Body* body : {contacts_.legs[0], contacts_.legs[1], contacts_.hull}) {
+    for (const b2Fixture* fixture = body->GetFixtureList(); fixture; fixture = fixture->GetNext()) {
+      const auto& polygon = *static_cast<const b2PolygonShape*>(fixture->GetShape());
+      std::vector<Point>& outline = outlines.emplace_back();
+      for (int32 i = 0; i < polygon.m_count; ++i) {
+        const b2Vec2 vertex = body->GetWorldPoint(polygon.m_vertices[i]);
+        outline.push_back({vertex.x, vertex.y});
+      }
+    }
+  }
+  return outlines;
+}
+
 BodyState World::lander() const {
   const b2Vec2& position = lander_->GetPosition();
   const b2Vec2& velocity = lander_->GetLinearVelocity();

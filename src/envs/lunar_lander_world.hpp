@@ -7,6 +7,9 @@
 #include <box2d/box2d.h>
 
 #include <array>
+#include <vector>
+
+#include "hdrl/scene.hpp"
 
 namespace hdrl::envs_detail::lunar_lander {
 
@@ -46,6 +49,9 @@ class World {
   bool hull_touched_moon() const { return contacts_.hull_touched; }
   // False once Box2D has put the lander's island to sleep: the lander has come to rest.
   bool lander_awake() const { return lander_->IsAwake(); }
+  // The polygons of the two legs and then of the hull, in metres, where the bodies are now:
+  // Gymnasium draws them in this order.
+  std::vector<std::vector<Point>> body_outlines() const;
 
  private:
   // Gymnasium's contact listener. The masks let only the hull and the legs touch the moon.

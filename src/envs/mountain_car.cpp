@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "checks.hpp"
 #include "factories.hpp"
 #include "option_reader.hpp"
+#include "scene_shapes.hpp"
 
 namespace hdrl {
 namespace {
@@ -52,6 +54,50 @@ void MountainCar::set_state(std::span<const double> state) {
   envs_detail::check_state_size(state, 2, kName);
   position_ = state[0];
   velocity_ = state[1];
+}
+
+Scene MountainCar::scene() const {
+  // Gymnasium's sizes in its 600 px wide picture of the valley, in position units.
+  constexpr double kUnitsPerPixel = (kMaxPosition - kMinPosition) / 600;
+  constexpr double kClearance = 10 * kUnitsPerPixel;
+  constexpr double kCarHalfWidth = 20 * kUnitsPerPixel, kCarHeight = 20 * kUnitsPerPixel;
+  constexpr double kFlagPole = 50 * kUnitsPerPixel;
+  constexpr int kHillPoints = 100;
+  const auto height = [](double position) { return std::sin(3 * position) * 0.45 + 0.55; };
+  using envs_detail::kBlack;
+  Scene scene{
+      .left = kMinPosition, .right = kMaxPosition, .bottom = 0.0, .top = 400 * kUnitsPerPixel};
+
+  Polyline hill{.width = kUnitsPerPixel, .colour = kBlack};
+  for (int i = 0; i < kHillPoints; ++i) {
+    const double x = kMinPosition + (kMaxPosition - kMinPosition) * i / (kHillPoints - 1);
+    hill.points.push_back({x, height(x)});
+  }
+  scene.shapes.emplace_back(std::move(hill));
+
+  const double flag_bottom = height(kGoalPosition);
+  const double flag_top = flag_bottom + kFlagPole;
+  scene.shapes.emplace_back(
+      Polyline{.points = {{kGoalPosition, flag_bottom}, {kGoalPosition, flag_top}},
+               .width = kUnitsPerPixel,
+               .colour = kBlack});
+  scene.shapes.emplace_back(
+      Polygon{.points = {{kGoalPosition, flag_top},
+                         {kGoalPosition, flag_top - 10 * kUnitsPerPixel},
+                         {kGoalPosition + 25 * kUnitsPerPixel, flag_top - 5 * kUnitsPerPixel}},
+              .fill = envs_detail::kFlagYellow});
+
+  // Gymnasium tilts the car by cos(3 x) rad, its stand-in for the slope's angle.
+  const double tilt = std::cos(3 * position_);
+  const Point car{position_, kClearance + height(position_)};
+  scene.shapes.emplace_back(
+      envs_detail::turned_box(car, tilt, -kCarHalfWidth, kCarHalfWidth, 0.0, kCarHeight, kBlack));
+  for (const double wheel_x : {kCarHalfWidth / 2, -kCarHalfWidth / 2}) {
+    scene.shapes.emplace_back(Circle{.centre = envs_detail::turned_point(car, tilt, wheel_x, 0.0),
+                                     .radius = kCarHeight / 2.5,
+                                     .fill = envs_detail::kGrey});
+  }
+  return scene;
 }
 
 Observation MountainCar::current_observation() const {

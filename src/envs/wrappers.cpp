@@ -19,6 +19,7 @@ const DiscreteSpace& EnvWrapper::action_space() const { return inner_->action_sp
 std::vector<double> EnvWrapper::state() const { return inner_->state(); }
 Observation EnvWrapper::current_observation() const { return inner_->current_observation(); }
 StateRestorable* EnvWrapper::restorable() { return inner_->restorable(); }
+const Drawable* EnvWrapper::drawable() const { return inner_->drawable(); }
 std::optional<Pcg64>* EnvWrapper::generator() { return inner_->generator(); }
 
 TimeLimit::TimeLimit(std::unique_ptr<Env> inner, int max_steps)

@@ -17,7 +17,7 @@ struct AcrobotConfig {
   Dynamics dynamics = Dynamics::book;
 };
 
-class Acrobot final : public Env, public StateRestorable {
+class Acrobot final : public Env, public StateRestorable, public Drawable {
  public:
   explicit Acrobot(AcrobotConfig config = {});
 
@@ -36,6 +36,10 @@ class Acrobot final : public Env, public StateRestorable {
   Observation current_observation() const override;
   StateRestorable* restorable() override { return this; }
   void set_state(std::span<const double> state) override;
+  // Gymnasium's picture: the two links hanging from the pivot, and the line the tip must cross.
+  const Drawable* drawable() const override { return this; }
+  Scene scene() const override;
+  double frames_per_second() const override { return 15.0; }
 
  private:
   AcrobotConfig config_;

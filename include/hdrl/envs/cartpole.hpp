@@ -16,7 +16,7 @@ struct CartPoleConfig {
   Integrator integrator = Integrator::euler;
 };
 
-class CartPole final : public Env, public StateRestorable {
+class CartPole final : public Env, public StateRestorable, public Drawable {
  public:
   explicit CartPole(CartPoleConfig config = {});
 
@@ -34,6 +34,10 @@ class CartPole final : public Env, public StateRestorable {
   Observation current_observation() const override;
   StateRestorable* restorable() override { return this; }
   void set_state(std::span<const double> state) override;
+  // Gymnasium's picture: the track, the cart, the pole on its axle; 4.8 m of track across.
+  const Drawable* drawable() const override { return this; }
+  Scene scene() const override;
+  double frames_per_second() const override { return 50.0; }
 
  private:
   CartPoleConfig config_;

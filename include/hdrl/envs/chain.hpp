@@ -10,7 +10,7 @@
 
 namespace hdrl {
 
-class Chain final : public Env, public StateRestorable {
+class Chain final : public Env, public StateRestorable, public Drawable {
  public:
   // Throws hdrl::Error for n < 2.
   explicit Chain(int n);
@@ -31,6 +31,11 @@ class Chain final : public Env, public StateRestorable {
   Observation current_observation() const override;
   StateRestorable* restorable() override { return this; }
   void set_state(std::span<const double> state) override;
+  // The N states in a row, left to right, the two paying ends marked and the agent's state
+  // holding a dot.
+  const Drawable* drawable() const override { return this; }
+  Scene scene() const override;
+  double frames_per_second() const override { return 4.0; }
 
  private:
   int n_;

@@ -17,7 +17,7 @@
 
 namespace hdrl {
 
-class DeepSea final : public Env, public StateRestorable {
+class DeepSea final : public Env, public StateRestorable, public Drawable {
  public:
   // Throws hdrl::Error for n < 1. The action mapping is seed 0's until a reset draws another.
   explicit DeepSea(int n);
@@ -48,6 +48,11 @@ class DeepSea final : public Env, public StateRestorable {
   StateRestorable* restorable() override { return this; }
   // Accepts a cell the walk can reach: row in 0..N-1, column in 0..row. Keeps the mapping.
   void set_state(std::span<const double> state) override;
+  // The grid, row 0 at the top, with the cells the walk can reach shaded, the treasure's cell
+  // and the agent's; once the episode has terminated, the agent below the grid.
+  const Drawable* drawable() const override { return this; }
+  Scene scene() const override;
+  double frames_per_second() const override { return 4.0; }
 
  private:
   int n_;

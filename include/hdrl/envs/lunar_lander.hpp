@@ -51,7 +51,7 @@ struct LunarLanderResetDraws {
   std::int64_t wind_index = 0, torque_index = 0;  // drawn only with wind; 0 otherwise
 };
 
-class LunarLander final : public Env {
+class LunarLander final : public Env, public Drawable {
  public:
   // `name` is the registered name that errors mention.
   explicit LunarLander(LunarLanderConfig config = {}, std::string name = "LunarLander-v3");
@@ -84,6 +84,12 @@ class LunarLander final : public Env {
   std::vector<double> state() const override;
   // The observation of the last step (or of reset's hidden step).
   Observation current_observation() const override;
+
+  // Gymnasium's picture: the black sky above the terrain, the helipad's flags, the legs and the
+  // hull where Box2D has them; not the engines' exhaust particles, which are decoration.
+  const Drawable* drawable() const override { return this; }
+  Scene scene() const override;
+  double frames_per_second() const override { return 50.0; }
 
   const LunarLanderResetDraws& reset_draws() const { return draws_; }
 

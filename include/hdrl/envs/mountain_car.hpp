@@ -14,7 +14,7 @@ struct MountainCarConfig {
   double goal_velocity = 0.0;
 };
 
-class MountainCar final : public Env, public StateRestorable {
+class MountainCar final : public Env, public StateRestorable, public Drawable {
  public:
   explicit MountainCar(MountainCarConfig config = {});
 
@@ -33,6 +33,10 @@ class MountainCar final : public Env, public StateRestorable {
   Observation current_observation() const override;
   StateRestorable* restorable() override { return this; }
   void set_state(std::span<const double> state) override;
+  // Gymnasium's picture: the hill, the car on it, tilted with the slope, and the goal's flag.
+  const Drawable* drawable() const override { return this; }
+  Scene scene() const override;
+  double frames_per_second() const override { return 30.0; }
 
  private:
   MountainCarConfig config_;

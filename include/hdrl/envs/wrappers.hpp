@@ -24,6 +24,8 @@ class EnvWrapper : public Env {
   // The wrapped environment's, so that a restored state bypasses the wrappers, as Gymnasium's
   // env.unwrapped.state = ... does.
   StateRestorable* restorable() override;
+  // The wrapped environment's: no wrapper changes what the state looks like.
+  const Drawable* drawable() const override;
   std::optional<Pcg64>* generator() override;
 
  protected:
