@@ -23,6 +23,18 @@ if(MPI_CXX_FOUND AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
 endif()
 option(HDRL_WITH_MPI "Share an experiment's trials among the processes of an MPI job (Open MPI; on when found)"
        ${hdrl_mpi_found})
+# Pictures of episodes (hdrl render): cairo draws them, giflib writes the animation.
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(hdrl_cairo QUIET IMPORTED_TARGET cairo)
+endif()
+find_package(GIF 5 QUIET)
+set(hdrl_render_found OFF)
+if(hdrl_cairo_FOUND AND GIF_FOUND)
+  set(hdrl_render_found ON)
+endif()
+option(HDRL_WITH_RENDER "Build hdrl render, episodes as PNG frames and a GIF (cairo and giflib; on when found)"
+       ${hdrl_render_found})
 include(python/find_dependencies.cmake)
 option(HDRL_BUILD_PYTHON "Build the Python module hdrl (pybind11; on when pybind11 is found)"
        ${hdrl_python_found})

@@ -14,6 +14,15 @@ foreach(library ${hdrl_static_libraries})
   string(APPEND pc_libs " -l${library}")
 endforeach()
 set_target_properties(hdrl_all PROPERTIES EXPORT_NAME hdrl)
+# The renderer is hdrl::render, apart from hdrl::hdrl, so that a project which draws nothing
+# needs neither cairo nor giflib.
+set(render_headers_exclusion "")
+if(HDRL_WITH_RENDER)
+  set_target_properties(hdrl_render PROPERTIES EXPORT_NAME render)
+  install(TARGETS hdrl_render EXPORT hdrlTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+else()
+  set(render_headers_exclusion PATTERN render EXCLUDE)
+endif()
 
 install(TARGETS ${hdrl_static_libraries} hdrl_all EXPORT hdrlTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -23,7 +32,7 @@ if(HDRL_WITH_TORCH)
 endif()
 # dqn_agent.hpp is the plugin's own: its library is inside the plugin, not installed.
 install(DIRECTORY include/hdrl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        PATTERN dqn_agent.hpp EXCLUDE)
+        PATTERN dqn_agent.hpp EXCLUDE ${render_headers_exclusion})
 install(DIRECTORY experiments configs DESTINATION ${CMAKE_INSTALL_DATADIR}/hdrl)
 install(PROGRAMS scripts/plot_experiment.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hdrl/scripts)
 

@@ -21,7 +21,8 @@ packages=(
   python3 python3-matplotlib     # learning-curve plots
   pybind11-dev python3-dev       # the Python module hdrl
   python3-numpy python3-pytest   # its arrays, and its tests
-  pkgconf                        # pkg-config, which the suite runs on the installed hdrl.pc
+  pkgconf                        # pkg-config: finds cairo, and the suite runs it on hdrl.pc
+  libcairo2-dev libgif-dev       # hdrl render's pictures (PNG) and animations (GIF)
   openmpi-bin libopenmpi-dev     # experiments shared by the processes of an MPI job
 )
 

@@ -7,6 +7,14 @@ add_subdirectory(agents)
 add_subdirectory(run)
 add_subdirectory(experiment)
 add_subdirectory(export)
+if(HDRL_WITH_RENDER)
+  if(NOT hdrl_render_found)
+    message(FATAL_ERROR "HDRL_WITH_RENDER needs cairo (found by pkg-config) and giflib 5 (Debian: "
+      "libcairo2-dev, libgif-dev, pkgconf; scripts/setup-debian.sh installs them), or configure "
+      "with -DHDRL_WITH_RENDER=OFF.")
+  endif()
+  add_subdirectory(render)
+endif()
 add_subdirectory(cli)
 
 add_library(hdrl_all INTERFACE)

@@ -22,7 +22,7 @@ endfunction()
 
 # A build may take only some folders' tests: the fuzz preset, whose sanitized build CI runs
 # beside the release suite, takes the HDC kernels' and the command's.
-set(HDRL_TEST_FOLDERS core envs hdc replay agents run experiment cli package python
+set(HDRL_TEST_FOLDERS core envs hdc replay agents run experiment cli render package python
     CACHE STRING "The folders of tests/ whose tests are built")
 foreach(folder ${HDRL_TEST_FOLDERS})
   add_subdirectory(${folder})

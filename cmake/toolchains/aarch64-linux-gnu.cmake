@@ -19,3 +19,7 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 
 # -L: the dynamic loader and the C and C++ runtimes the cross compiler linked against.
 set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64 -L /usr/aarch64-linux-gnu)
+
+# pkg-config (cairo, for hdrl render) reads the arm64 packages' .pc files only: the host's would
+# hand the cross linker x86-64 libraries. Without libcairo2-dev:arm64 the renderer is left out.
+set(ENV{PKG_CONFIG_LIBDIR} /usr/lib/aarch64-linux-gnu/pkgconfig:/usr/share/pkgconfig)
