@@ -12,7 +12,9 @@ add_executable(hdrl
   export_command.cpp
   experiment_command.cpp
   plot_command.cpp
-  plot_script.cpp)
+  plot_script.cpp
+  chosen_policy.cpp
+  render_command.cpp)
 target_link_libraries(hdrl PRIVATE hdrl::hdrl CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   ${hdrl_own_code})
 if(HDRL_WITH_MPI)
@@ -24,6 +26,12 @@ if(HDRL_WITH_MPI)
   target_link_libraries(hdrl PRIVATE MPI::MPI_CXX)
 else()
   target_sources(hdrl PRIVATE mpi_job_unavailable.cpp)
+endif()
+if(HDRL_WITH_RENDER)
+  target_sources(hdrl PRIVATE render_pictures.cpp)
+  target_link_libraries(hdrl PRIVATE hdrl_render)
+else()
+  target_sources(hdrl PRIVATE render_pictures_unavailable.cpp)
 endif()
 # build/<preset>/bin/hdrl: the one path the README and the scripts use.
 set_target_properties(hdrl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -14,5 +14,6 @@ void add_experiment_command(CLI::App& app);
 void add_act_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_render_command(CLI::App& app);
 
 }  // namespace hdrl::cli

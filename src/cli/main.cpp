@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   hdrl::cli::add_export_command(app);
   hdrl::cli::add_experiment_command(app);
   hdrl::cli::add_plot_command(app);
+  hdrl::cli::add_render_command(app);
   try {
     reject_unknown_verb(app, argc, argv);
     app.parse(argc, argv);
