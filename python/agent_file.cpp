@@ -41,8 +41,6 @@ std::unique_ptr<Agent> make_agent_from(const AgentSpec& spec) {
 }
 
 void save_agent_file(const std::filesystem::path& path, const AgentSpec& spec, const Agent& agent) {
-  ByteWriter body;
-  agent.save(body);
   // The build's instruction sets, as a training checkpoint records them: another build's
   // kernels round differently, so its copy of the agent learns on, but not bit for bit.
   const nlohmann::json header = {{kAgentKey,
@@ -52,7 +50,7 @@ void save_agent_file(const std::filesystem::path& path, const AgentSpec& spec, c
                                    {"action_count", spec.action_count},
                                    {"seed", spec.seed}}},
                                  {"build", build_instruction_sets()}};
-  write_checkpoint_file(path, {.header = header, .body = body.bytes()});
+  write_checkpoint_file(path, header, [&agent](ByteWriter& body) { agent.save(body); });
 }
 
 LoadedAgent load_agent_file(const std::filesystem::path& path) {

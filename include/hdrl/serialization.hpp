@@ -11,10 +11,12 @@
 #include <concepts>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "hdrl/error.hpp"
@@ -27,8 +29,15 @@ static_assert(std::endian::native == std::endian::little,
 template <typename T>
 concept Number = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
 
+// Into memory by default; with a sink, each piece goes to the sink as it is put, so that state
+// too large to hold twice (a full replay buffer) is never copied whole.
 class ByteWriter {
  public:
+  using Sink = std::function<void(std::string_view)>;
+
+  ByteWriter() = default;
+  explicit ByteWriter(Sink sink) : sink_(std::move(sink)) {}
+
   template <Number T>
   void put(T value) {
     append(&value, sizeof value);
@@ -40,19 +49,52 @@ class ByteWriter {
     put<std::uint64_t>(values.size());
     append(values.data(), values.size_bytes());
   }
+  // The same layout, for values that are not stored as an array of T (bits, narrower types):
+  // value_at(i) gives the i-th of `count` values.
+  template <Number T, std::invocable<std::size_t> ValueAt>
+  void put_array_of(std::size_t count, ValueAt value_at) {
+    put<std::uint64_t>(count);
+    for (std::size_t i = 0; i < count; ++i) put<T>(value_at(i));
+  }
   void put_string(std::string_view text) {
     put_array(std::span<const char>(text.data(), text.size()));
   }
+  // What `write` puts, as a string that ByteReader::get_string reads back. `write` runs twice,
+  // once to count its bytes and once to put them, so the record is never held in memory.
+  void put_record(const std::function<void(ByteWriter&)>& write) {
+    ByteWriter counter([](std::string_view) {});
+    write(counter);
+    put<std::uint64_t>(counter.written());
+    const std::uint64_t start = written_;
+    write(*this);
+    if (written_ - start != counter.written()) {
+      throw Error(
+          fmt::format("a record put {} bytes, then {}", counter.written(), written_ - start));
+    }
+  }
+  // Bytes as they are, no length in front: for a body that was serialised before.
+  void put_bytes(std::string_view bytes) { append(bytes.data(), bytes.size()); }
 
-  const std::string& bytes() const { return bytes_; }
+  std::uint64_t written() const { return written_; }
+  // What an in-memory writer holds (empty for a writer with a sink).
+  const std::string& bytes() const& { return bytes_; }
+  std::string bytes() && { return std::move(bytes_); }
 
  private:
   void append(const void* data, std::size_t size) {
     if (size == 0) return;
-    bytes_.append(static_cast<const char*>(data), size);
+    written_ += size;
+    const std::string_view piece(static_cast<const char*>(data), size);
+    if (sink_) {
+      sink_(piece);
+    } else {
+      bytes_.append(piece);
+    }
   }
 
+  Sink sink_;
   std::string bytes_;
+  std::uint64_t written_ = 0;
 };
 
 class ByteReader {
@@ -75,11 +117,15 @@ class ByteReader {
   // Exactly out.size() values, as put_array wrote them.
   template <Number T>
   void get_array_into(std::span<T> out, std::string_view field) {
-    const auto length = get<std::uint64_t>(field);
-    if (length != out.size()) {
-      fail(fmt::format("{} holds {} values where {} are expected", field, length, out.size()));
-    }
+    expect_length(out.size(), field);
     take(out.data(), out.size_bytes(), field);
+  }
+  // Exactly `count` values, as put_array_of wrote them, each handed to store(i, value).
+  template <Number T, std::invocable<std::size_t, T> Store>
+  void get_array_of(std::size_t count, std::string_view field, Store store) {
+    expect_length(count, field);
+    if (count > remaining() / sizeof(T)) fail(fmt::format("{} is cut short", field));
+    for (std::size_t i = 0; i < count; ++i) store(i, get<T>(field));
   }
   template <Number T>
   std::vector<T> get_array(std::string_view field) {
@@ -112,6 +158,12 @@ class ByteReader {
   }
 
  private:
+  void expect_length(std::size_t expected, std::string_view field) {
+    const auto length = get<std::uint64_t>(field);
+    if (length != expected) {
+      fail(fmt::format("{} holds {} values where {} are expected", field, length, expected));
+    }
+  }
   void take(void* out, std::size_t size, std::string_view field) {
     if (size > remaining()) fail(fmt::format("{} is cut short", field));
     if (size == 0) return;

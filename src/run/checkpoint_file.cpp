@@ -22,17 +22,18 @@ namespace fs = std::filesystem;
 constexpr std::string_view kMagic = "HDRLCKPT";
 constexpr std::size_t kPrefixSize = kMagic.size() + 4 + 8 + 8 + 4;
 
-std::uint32_t crc32_of(std::string_view header, std::string_view body) {
-  uLong crc = crc32(0L, Z_NULL, 0);
-  for (const std::string_view part : {header, body}) {
-    // zlib takes lengths as uInt: feed a large body in pieces.
-    for (std::size_t offset = 0; offset < part.size(); offset += 1U << 30) {
-      const std::size_t length = std::min<std::size_t>(part.size() - offset, 1U << 30);
-      crc = crc32(crc, reinterpret_cast<const Bytef*>(part.data() + offset),
-                  static_cast<uInt>(length));
-    }
+std::uint32_t crc32_update(std::uint32_t crc, std::string_view bytes) {
+  // zlib takes lengths as uInt: feed a large piece in parts.
+  for (std::size_t offset = 0; offset < bytes.size(); offset += 1U << 30) {
+    const std::size_t length = std::min<std::size_t>(bytes.size() - offset, 1U << 30);
+    crc = static_cast<std::uint32_t>(crc32(
+        crc, reinterpret_cast<const Bytef*>(bytes.data() + offset), static_cast<uInt>(length)));
   }
-  return static_cast<std::uint32_t>(crc);
+  return crc;
+}
+
+std::uint32_t crc32_of(std::string_view header, std::string_view body) {
+  return crc32_update(crc32_update(0, header), body);
 }
 
 // A POSIX file descriptor, closed when it goes out of scope.
@@ -72,25 +73,64 @@ void write_all(int fd, std::string_view bytes, const fs::path& path) {
   }
 }
 
+// The file's header and body as they are put: buffered, and checksummed on the way, so that the
+// prefix, which comes first but depends on all of them, can be written last.
+class ChecksummedWrites {
+ public:
+  ChecksummedWrites(int fd, const fs::path& path) : fd_(fd), path_(path) {
+    buffer_.reserve(kBufferSize);
+  }
+
+  void write(std::string_view bytes) {
+    crc_ = crc32_update(crc_, bytes);
+    if (buffer_.size() + bytes.size() > kBufferSize) flush();
+    if (bytes.size() >= kBufferSize) {
+      write_all(fd_, bytes, path_);
+    } else {
+      buffer_.append(bytes);
+    }
+  }
+  void flush() {
+    write_all(fd_, buffer_, path_);
+    buffer_.clear();
+  }
+  std::uint32_t crc() const { return crc_; }
+
+ private:
+  static constexpr std::size_t kBufferSize = 1 << 16;
+  int fd_;
+  const fs::path& path_;
+  std::string buffer_;
+  std::uint32_t crc_ = 0;
+};
+
 }  // namespace
 
-void write_checkpoint_file(const fs::path& path, const CheckpointContents& contents) {
-  const std::string header = contents.header.dump();
-  ByteWriter prefix;
-  for (const char c : kMagic) prefix.put(c);
-  prefix.put(kCheckpointFormatVersion);
-  prefix.put<std::uint64_t>(header.size());
-  prefix.put<std::uint64_t>(contents.body.size());
-  prefix.put(crc32_of(header, contents.body));
-
+void write_checkpoint_file(const fs::path& path, const nlohmann::json& header,
+                           const std::function<void(ByteWriter&)>& write_body) {
+  const std::string header_text = header.dump();
   fs::path temporary = path;
   temporary += ".tmp";
   {
     FileDescriptor file(::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
     if (file.get() < 0) fail_writing(temporary, "open");
-    write_all(file.get(), prefix.bytes(), temporary);
-    write_all(file.get(), header, temporary);
-    write_all(file.get(), contents.body, temporary);
+    write_all(file.get(), std::string(kPrefixSize, '\0'), temporary);
+    ChecksummedWrites contents(file.get(), temporary);
+    contents.write(header_text);
+    ByteWriter body([&contents](std::string_view bytes) { contents.write(bytes); });
+    write_body(body);
+    contents.flush();
+
+    ByteWriter prefix;
+    for (const char c : kMagic) prefix.put(c);
+    prefix.put(kCheckpointFormatVersion);
+    prefix.put<std::uint64_t>(header_text.size());
+    prefix.put<std::uint64_t>(body.written());
+    prefix.put(contents.crc());
+    if (::pwrite(file.get(), prefix.bytes().data(), kPrefixSize, 0) !=
+        static_cast<ssize_t>(kPrefixSize)) {
+      fail_writing(temporary, "write");
+    }
     if (::fsync(file.get()) != 0) fail_writing(temporary, "fsync");
     if (!file.close()) fail_writing(temporary, "close");
   }
@@ -100,6 +140,11 @@ void write_checkpoint_file(const fs::path& path, const CheckpointContents& conte
   if (directory_fd.get() < 0 || ::fsync(directory_fd.get()) != 0) {
     fail_writing(path, "flushing its directory");
   }
+}
+
+void write_checkpoint_file(const fs::path& path, const CheckpointContents& contents) {
+  write_checkpoint_file(path, contents.header,
+                        [&contents](ByteWriter& body) { body.put_bytes(contents.body); });
 }
 
 CheckpointContents read_checkpoint_file(const fs::path& path) {

@@ -59,12 +59,10 @@ RunState get_progress(ByteReader& in) {
   return progress;
 }
 
-std::string generator_bytes(Env& env) {
-  ByteWriter out;
+void put_generator(ByteWriter& out, Env& env) {
   const std::optional<Pcg64>* generator = env.generator();
   out.put_bool(generator != nullptr && generator->has_value());
   if (generator != nullptr && generator->has_value()) (*generator)->save(out);
-  return out.bytes();
 }
 
 void restore_generator(Env& env, const std::string& bytes, const std::string& source) {
@@ -79,6 +77,26 @@ void restore_generator(Env& env, const std::string& bytes, const std::string& so
   in.expect_end();
 }
 
+nlohmann::json checkpoint_header(const nlohmann::json& run, bool finished,
+                                 const RunState& progress) {
+  return {{"run", run},
+          {"finished", finished},
+          {"build", build_instruction_sets()},
+          {"episodes", progress.totals.episodes},
+          {"total_steps", progress.totals.total_steps},
+          {"wall_seconds", progress.totals.wall_seconds}};
+}
+
+void put_checkpoint_body(ByteWriter& body, const RunState& progress, const Agent& agent, Env& env,
+                         Env* evaluation_env) {
+  put_progress(body, progress);
+  body.put_record([&agent](ByteWriter& out) { agent.save(out); });
+  body.put_record([&env](ByteWriter& out) { put_generator(out, env); });
+  body.put_record([&](ByteWriter& out) {
+    if (evaluation_env != nullptr && progress.evaluations > 0) put_generator(out, *evaluation_env);
+  });
+}
+
 }  // namespace
 
 std::string build_instruction_sets() { return Eigen::SimdInstructionSetsInUse(); }
@@ -87,28 +105,16 @@ CheckpointContents training_checkpoint_contents(const nlohmann::json& run, bool 
                                                 const RunState& progress, const Agent& agent,
                                                 Env& env, Env* evaluation_env) {
   ByteWriter body;
-  put_progress(body, progress);
-  ByteWriter agent_bytes;
-  agent.save(agent_bytes);
-  body.put_string(agent_bytes.bytes());
-  body.put_string(generator_bytes(env));
-  body.put_string(evaluation_env != nullptr && progress.evaluations > 0
-                      ? generator_bytes(*evaluation_env)
-                      : std::string());
-  return {.header = {{"run", run},
-                     {"finished", finished},
-                     {"build", build_instruction_sets()},
-                     {"episodes", progress.totals.episodes},
-                     {"total_steps", progress.totals.total_steps},
-                     {"wall_seconds", progress.totals.wall_seconds}},
-          .body = body.bytes()};
+  put_checkpoint_body(body, progress, agent, env, evaluation_env);
+  return {.header = checkpoint_header(run, finished, progress), .body = std::move(body).bytes()};
 }
 
 void save_training_checkpoint(const std::filesystem::path& path, const nlohmann::json& run,
-                              bool finished, const RunState& progress, const Agent& agent,
-                              Env& env, Env* evaluation_env) {
-  write_checkpoint_file(
-      path, training_checkpoint_contents(run, finished, progress, agent, env, evaluation_env));
+                              bool finished, const RunState& progress, const Agent& agent, Env& env,
+                              Env* evaluation_env) {
+  write_checkpoint_file(path, checkpoint_header(run, finished, progress), [&](ByteWriter& body) {
+    put_checkpoint_body(body, progress, agent, env, evaluation_env);
+  });
 }
 
 TrainingCheckpoint read_training_checkpoint(const std::filesystem::path& path) {

@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "../support/error_of.hpp"
@@ -34,6 +37,69 @@ TEST(ByteStream, ReadsBackNumbersArraysAndTextAsWritten) {
   EXPECT_EQ(values, (std::array<float, 3>{1.5F, -0.0F, 3e38F}));
   EXPECT_EQ(in.get_string("name"), "bqhd");
   EXPECT_EQ(error_of([&] { in.expect_end(); }), "no error");
+}
+
+TEST(ByteStream, AWriterWithASinkPassesOnTheBytesAnInMemoryOneHolds) {
+  const auto write = [](ByteWriter& out) {
+    out.put(std::uint64_t{42});
+    out.put_array(std::span<const double>(std::vector<double>{0.5, -1.0}));
+    out.put_record([](ByteWriter& record) { record.put_string("agent"); });
+  };
+  ByteWriter in_memory;
+  write(in_memory);
+  std::string passed_on;
+  ByteWriter streamed([&passed_on](std::string_view bytes) { passed_on += bytes; });
+  write(streamed);
+  EXPECT_EQ(passed_on, in_memory.bytes());
+  EXPECT_EQ(streamed.written(), in_memory.bytes().size());
+  EXPECT_TRUE(streamed.bytes().empty());
+}
+
+TEST(ByteStream, ARecordReadsBackAsTheStringOfWhatItPut) {
+  ByteWriter out;
+  out.put_record([](ByteWriter& record) {
+    record.put(-3);
+    record.put_bool(false);
+  });
+  ByteWriter expected_record;
+  expected_record.put(-3);
+  expected_record.put_bool(false);
+  ByteReader in(out.bytes(), "test");
+  EXPECT_EQ(in.get_string("record"), expected_record.bytes());
+  EXPECT_EQ(error_of([&] { in.expect_end(); }), "no error");
+}
+
+TEST(ByteStream, RefusesARecordThatPutsOtherBytesTheSecondTime) {
+  int calls = 0;
+  ByteWriter out;
+  EXPECT_THAT(error_of([&] {
+                out.put_record([&calls](ByteWriter& record) {
+                  if (++calls == 2) record.put(1);
+                });
+              }),
+              HasSubstr("a record put 0 bytes, then 4"));
+}
+
+TEST(ByteStream, ArraysOfComputedValuesReadBackValueByValue) {
+  ByteWriter out;
+  out.put_array_of<int>(3, [](std::size_t i) { return static_cast<int>(i * i); });
+  ByteReader in(out.bytes(), "test");
+  std::vector<int> values;
+  in.get_array_of<int>(3, "squares",
+                       [&values](std::size_t, int value) { values.push_back(value); });
+  EXPECT_EQ(values, (std::vector<int>{0, 1, 4}));
+  ByteReader same_as_array(out.bytes(), "test");
+  std::array<int, 3> as_array{};
+  same_as_array.get_array_into(std::span<int>(as_array), "squares");
+  EXPECT_EQ(as_array, (std::array<int, 3>{0, 1, 4}));
+}
+
+TEST(ByteStream, NamesAComputedArrayOfTheWrongLength) {
+  ByteWriter out;
+  out.put_array_of<int>(2, [](std::size_t) { return 0; });
+  ByteReader in(out.bytes(), "checkpoint 'x'");
+  EXPECT_EQ(error_of([&] { in.get_array_of<int>(3, "replay actions", [](std::size_t, int) {}); }),
+            "checkpoint 'x': replay actions holds 2 values where 3 are expected");
 }
 
 TEST(ByteStream, NamesAFieldThatIsCutShort) {

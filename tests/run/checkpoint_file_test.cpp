@@ -13,6 +13,7 @@
 
 #include "../support/error_of.hpp"
 #include "../support/scratch_directory.hpp"
+#include "hdrl/error.hpp"
 
 namespace hdrl {
 namespace {
@@ -43,6 +44,31 @@ TEST_F(CheckpointFile, ReadsBackItsHeaderAndBody) {
   EXPECT_EQ(contents.header["run"]["algo"], "bqhd");
   EXPECT_EQ(contents.body, std::string("\x00\x01\x02 body", 8));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "checkpoint.hdrl.tmp"));
+}
+
+TEST_F(CheckpointFile, AStreamedBodyMakesTheSameFileAsOneInMemory) {
+  const nlohmann::json header = {{"run", {{"algo", "bqhd"}}}};
+  const std::string body(3 << 16, 'x');  // longer than the writer's buffer
+  write_checkpoint_file(path(), {.header = header, .body = body});
+  const std::string from_memory = bytes();
+  write_checkpoint_file(path(), header, [&body](ByteWriter& out) {
+    for (const char c : body) out.put(c);
+  });
+  EXPECT_EQ(bytes(), from_memory);
+  EXPECT_EQ(read_checkpoint_file(path()).body, body);
+}
+
+TEST_F(CheckpointFile, LeavesTheOldFileAsItWasWhenTheBodyCannotBeWritten) {
+  write_good_file();
+  const std::string before = bytes();
+  EXPECT_EQ(error_of([&] {
+              write_checkpoint_file(path(), {{"n", 2}}, [](ByteWriter& out) {
+                out.put(1);
+                throw Error("the agent cannot be saved");
+              });
+            }),
+            "the agent cannot be saved");
+  EXPECT_EQ(bytes(), before);
 }
 
 TEST_F(CheckpointFile, ReplacesTheOldFileWhole) {

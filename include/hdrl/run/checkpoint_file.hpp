@@ -9,9 +9,12 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+
+#include "hdrl/serialization.hpp"
 
 namespace hdrl {
 
@@ -22,7 +25,12 @@ struct CheckpointContents {
   std::string body;
 };
 
-// Throws hdrl::Error if the file cannot be written; `path` then holds what it held before.
+// Writes the checkpoint whose body write_body puts. The body goes to the file as it is put, so a
+// large state (a full replay buffer) is never held in memory a second time. Throws hdrl::Error
+// if the file cannot be written; `path` then holds what it held before.
+void write_checkpoint_file(const std::filesystem::path& path, const nlohmann::json& header,
+                           const std::function<void(ByteWriter&)>& write_body);
+// The same for a body already serialised.
 void write_checkpoint_file(const std::filesystem::path& path, const CheckpointContents& contents);
 
 // Throws hdrl::Error naming the problem: no such file, not a checkpoint, another format version,
