@@ -35,7 +35,8 @@ ReplayBuffer::ReplayBuffer(int capacity, int observation_size, int members, doub
       actions_(static_cast<std::size_t>(capacity)),
       rewards_(static_cast<std::size_t>(capacity)),
       terminated_(static_cast<std::size_t>(capacity)),
-      masks_(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(members), 1),
+      mask_bits_((static_cast<std::size_t>(capacity) * static_cast<std::size_t>(members) + 63) / 64,
+                 ~std::uint64_t{0}),
       episode_mask_(static_cast<std::size_t>(members), 1) {}
 
 int ReplayBuffer::add(std::span<const float> state, int action, double reward,
@@ -45,11 +46,14 @@ int ReplayBuffer::add(std::span<const float> state, int action, double reward,
     throw Error(fmt::format("replay buffer stores observations of size {}, got {} and {}",
                             observation_size_, state.size(), next_state.size()));
   }
+  if (action < 0 || action > kMaxAction) {
+    throw Error(fmt::format("replay buffer stores actions 0 to {}, got {}", kMaxAction, action));
+  }
   const auto slot = static_cast<std::size_t>(next_);
   states_.row(next_) = Eigen::Map<const Eigen::RowVectorXf>(state.data(), observation_size_);
   next_states_.row(next_) =
       Eigen::Map<const Eigen::RowVectorXf>(next_state.data(), observation_size_);
-  actions_[slot] = action;
+  actions_[slot] = static_cast<std::uint16_t>(action);
   rewards_[slot] = static_cast<float>(reward);
   terminated_[slot] = terminated ? 1 : 0;
   if (!masks_all_ones()) draw_mask(mask_rng, slot);
@@ -59,10 +63,8 @@ int ReplayBuffer::add(std::span<const float> state, int action, double reward,
 }
 
 void ReplayBuffer::draw_mask(Pcg64& mask_rng, std::size_t slot) {
-  const auto members = static_cast<std::size_t>(members_);
-  const auto stored = masks_.begin() + static_cast<std::ptrdiff_t>(slot * members);
   if (mask_draw_ == MaskDraw::per_transition) {
-    for (std::size_t i = 0; i < members; ++i) stored[i] = mask_rng.bernoulli(mask_prob_) ? 1 : 0;
+    for (int i = 0; i < members_; ++i) set_mask_bit(slot, i, mask_rng.bernoulli(mask_prob_));
     return;
   }
   // Drawn at the first add() of an episode rather than in start_episode(), so that a buffer
@@ -72,7 +74,9 @@ void ReplayBuffer::draw_mask(Pcg64& mask_rng, std::size_t slot) {
     for (auto& bit : episode_mask_) bit = mask_rng.bernoulli(mask_prob_) ? 1 : 0;
     episode_mask_drawn_ = true;
   }
-  std::copy(episode_mask_.begin(), episode_mask_.end(), stored);
+  for (int i = 0; i < members_; ++i) {
+    set_mask_bit(slot, i, episode_mask_[static_cast<std::size_t>(i)] != 0);
+  }
 }
 
 void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
@@ -107,17 +111,16 @@ void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
     out.actions[row] = actions_[slot];
     out.rewards[row] = rewards_[slot];
     out.terminated[row] = terminated_[slot];
-    for (int i = 0; i < members_; ++i) {
-      out.masks(b, i) =
-          masks_[slot * static_cast<std::size_t>(members_) + static_cast<std::size_t>(i)];
-    }
+    for (int i = 0; i < members_; ++i) out.masks(b, i) = mask_bit(slot, i) ? 1.0F : 0.0F;
   }
 }
 
-std::span<const std::uint8_t> ReplayBuffer::mask(int i) const {
-  const auto members = static_cast<std::size_t>(members_);
-  return std::span<const std::uint8_t>(masks_).subspan(static_cast<std::size_t>(i) * members,
-                                                       members);
+std::vector<std::uint8_t> ReplayBuffer::mask(int i) const {
+  std::vector<std::uint8_t> bits(static_cast<std::size_t>(members_));
+  for (int member = 0; member < members_; ++member) {
+    bits[static_cast<std::size_t>(member)] = mask_bit(static_cast<std::size_t>(i), member) ? 1 : 0;
+  }
+  return bits;
 }
 
 void ReplayBuffer::save(ByteWriter& out) const {
@@ -130,11 +133,15 @@ void ReplayBuffer::save(ByteWriter& out) const {
   const auto values = stored * static_cast<std::size_t>(observation_size_);
   out.put_array(std::span<const float>(states_.data(), values));
   out.put_array(std::span<const float>(next_states_.data(), values));
-  out.put_array(std::span<const int>(actions_).first(stored));
+  // Actions as int and masks a byte per bit, as the format has them since before the buffer
+  // stored them narrower.
+  out.put_array_of<int>(stored, [this](std::size_t i) { return int{actions_[i]}; });
   out.put_array(std::span<const float>(rewards_).first(stored));
   out.put_array(std::span<const std::uint8_t>(terminated_).first(stored));
-  out.put_array(
-      std::span<const std::uint8_t>(masks_).first(stored * static_cast<std::size_t>(members_)));
+  const auto members = static_cast<std::size_t>(members_);
+  out.put_array_of<std::uint8_t>(stored * members, [this, members](std::size_t bit) {
+    return static_cast<std::uint8_t>(mask_bit(bit / members, static_cast<int>(bit % members)));
+  });
   out.put_array(std::span<const std::uint8_t>(episode_mask_));
   out.put_bool(episode_mask_drawn_);
 }
@@ -154,24 +161,27 @@ void ReplayBuffer::load(ByteReader& in) {
   const auto values = stored * static_cast<std::size_t>(observation_size_);
   in.get_array_into(std::span<float>(states_.data(), values), "replay states");
   in.get_array_into(std::span<float>(next_states_.data(), values), "replay next states");
-  in.get_array_into(std::span<int>(actions_).first(stored), "replay actions");
+  in.get_array_of<int>(stored, "replay actions", [this, &in](std::size_t i, int action) {
+    if (action < 0 || action > kMaxAction) {
+      in.fail(fmt::format("a replay action is {}, outside 0 to {}", action, kMaxAction));
+    }
+    actions_[i] = static_cast<std::uint16_t>(action);
+  });
   in.get_array_into(std::span<float>(rewards_).first(stored), "replay rewards");
   in.get_array_into(std::span<std::uint8_t>(terminated_).first(stored), "replay terminal flags");
-  in.get_array_into(
-      std::span<std::uint8_t>(masks_).first(stored * static_cast<std::size_t>(members_)),
-      "replay masks");
+  const auto members = static_cast<std::size_t>(members_);
+  in.get_array_of<std::uint8_t>(
+      stored * members, "replay masks", [this, &in, members](std::size_t bit, std::uint8_t value) {
+        if (value > 1) in.fail("a replay mask bit is neither 0 nor 1");
+        set_mask_bit(bit / members, static_cast<int>(bit % members), value == 1);
+      });
   in.get_array_into(std::span<std::uint8_t>(episode_mask_), "replay episode mask");
   episode_mask_drawn_ = in.get_bool("replay episode mask flag");
-  for (const auto& flags :
-       {std::span<const std::uint8_t>(terminated_).first(stored),
-        std::span<const std::uint8_t>(masks_), std::span<const std::uint8_t>(episode_mask_)}) {
+  for (const auto& flags : {std::span<const std::uint8_t>(terminated_).first(stored),
+                            std::span<const std::uint8_t>(episode_mask_)}) {
     if (std::any_of(flags.begin(), flags.end(), [](std::uint8_t bit) { return bit > 1; })) {
       in.fail("a replay flag or mask bit is neither 0 nor 1");
     }
-  }
-  if (std::any_of(actions_.begin(), actions_.begin() + size,
-                  [](int action) { return action < 0; })) {
-    in.fail("a replay action is negative");
   }
   next_ = next;
   size_ = size;

@@ -230,6 +230,57 @@ TEST(ReplayBuffer, RejectsObservationsOfAnotherSize) {
   EXPECT_EQ(buffer.size(), 0);
 }
 
+TEST(ReplayBuffer, RejectsActionsThatDoNotFitItsSixteenBits) {
+  ReplayBuffer buffer(4, kObservationSize, 1, 1.0);
+  Pcg64 mask_rng(0);
+  const std::vector<float> observation(2, 0.0F);
+  for (const int action : {-1, ReplayBuffer::kMaxAction + 1}) {
+    EXPECT_THAT([&] { buffer.add(observation, action, 0.0, observation, false, mask_rng); },
+                ThrowsMessage<Error>(HasSubstr("stores actions 0 to 65535")))
+        << action;
+  }
+  buffer.add(observation, ReplayBuffer::kMaxAction, 0.0, observation, false, mask_rng);
+  EXPECT_EQ(buffer.size(), 1);
+}
+
+TEST(ReplayBuffer, LoadsBackItsTransitionsAndMasksAcrossWordsOfBits) {
+  // 23 transitions x 5 members: 115 mask bits, which straddle two 64-bit words.
+  const ReplayBuffer saved = filled(/*capacity=*/30, /*added=*/23, /*members=*/5, 0.5, 7);
+  ByteWriter out;
+  saved.save(out);
+  ReplayBuffer loaded(30, kObservationSize, 5, 0.5);
+  ByteReader in(out.bytes(), "test");
+  loaded.load(in);
+  ASSERT_EQ(loaded.size(), 23);
+  for (int slot = 0; slot < 23; ++slot) EXPECT_EQ(mask_of(loaded, slot), mask_of(saved, slot));
+  const Minibatch expected = sample_of(saved, 16, 3);
+  const Minibatch actual = sample_of(loaded, 16, 3);
+  EXPECT_EQ(actual.actions, expected.actions);
+  EXPECT_EQ(actual.masks, expected.masks);
+  EXPECT_EQ(actual.states, expected.states);
+}
+
+// The checkpoint format keeps its layout from before the buffer stored actions in 16 bits and
+// masks as bits: an int per action, a byte per mask bit.
+TEST(ReplayBuffer, SavesActionsAsIntsAndMaskBitsAsBytes) {
+  const ReplayBuffer saved = filled(/*capacity=*/8, /*added=*/3, /*members=*/2, 0.5, 11);
+  ByteWriter out;
+  saved.save(out);
+  ByteReader in(out.bytes(), "test");
+  for (const char* field : {"capacity", "observation size", "members", "next", "size"}) {
+    in.get<int>(field);
+  }
+  for (const char* field : {"states", "next states"}) in.get_array<float>(field);
+  EXPECT_EQ(in.get_array<int>("actions"), (std::vector<int>{0, 1, 2}));
+  in.get_array<float>("rewards");
+  in.get_array<std::uint8_t>("terminated");
+  std::vector<std::uint8_t> expected_masks;
+  for (int slot = 0; slot < 3; ++slot) {
+    for (const auto bit : mask_of(saved, slot)) expected_masks.push_back(bit);
+  }
+  EXPECT_EQ(in.get_array<std::uint8_t>("masks"), expected_masks);
+}
+
 TEST(ReplayBuffer, RejectsSamplingWhenEmpty) {
   const ReplayBuffer buffer(4, kObservationSize, 1, 1.0);
   Pcg64 rng(0);

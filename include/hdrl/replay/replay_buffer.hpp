@@ -1,7 +1,8 @@
 #pragma once
 
 // Experience replay with bootstrap masks (docs/method.md §4). It stores raw observations, never
-// hypervectors, so memory stays small (FeatureStore keeps hypervectors beside it when asked to).
+// hypervectors, and what a transition needs and no more: a 16-bit action, one bit per mask
+// entry, so memory stays small (FeatureStore keeps hypervectors beside it when asked to).
 // By default every stored transition gets its own Bernoulli(p) mask over the k sub-models, drawn
 // once when it is stored; MaskDraw::per_episode gives all transitions of an episode one mask.
 
@@ -31,7 +32,11 @@ class ReplayBuffer {
   ReplayBuffer(int capacity, int observation_size, int members, double mask_prob,
                MaskDraw mask_draw = MaskDraw::per_transition);
 
+  // The largest action add() takes: actions are stored in 16 bits.
+  static constexpr int kMaxAction = UINT16_MAX;
+
   // Returns the slot the transition went to; a full buffer overwrites its oldest transition.
+  // Throws hdrl::Error for observations of another size or an action outside [0, kMaxAction].
   // mask_rng is used only when mask_prob < 1 (per episode: at the episode's first add()).
   int add(std::span<const float> state, int action, double reward,
           std::span<const float> next_state, bool terminated, Pcg64& mask_rng);
@@ -45,7 +50,7 @@ class ReplayBuffer {
   int capacity() const { return capacity_; }
   bool masks_all_ones() const { return mask_prob_ >= 1.0; }
   // Transition i's mask (0 <= i < size(), in storage order), for inspection.
-  std::span<const std::uint8_t> mask(int i) const;
+  std::vector<std::uint8_t> mask(int i) const;
 
   // The stored transitions, their masks and where the next one goes. load() requires the
   // capacity, observation size and member count this buffer was made with.
@@ -54,6 +59,19 @@ class ReplayBuffer {
 
  private:
   void draw_mask(Pcg64& mask_rng, std::size_t slot);
+  std::size_t mask_bit_index(std::size_t slot, int member) const {
+    return slot * static_cast<std::size_t>(members_) + static_cast<std::size_t>(member);
+  }
+  bool mask_bit(std::size_t slot, int member) const {
+    const std::size_t bit = mask_bit_index(slot, member);
+    return ((mask_bits_[bit / 64] >> (bit % 64)) & 1U) != 0;
+  }
+  void set_mask_bit(std::size_t slot, int member, bool value) {
+    const std::size_t bit = mask_bit_index(slot, member);
+    const std::uint64_t selector = std::uint64_t{1} << (bit % 64);
+    mask_bits_[bit / 64] =
+        value ? mask_bits_[bit / 64] | selector : mask_bits_[bit / 64] & ~selector;
+  }
 
   int capacity_;
   int observation_size_;
@@ -64,10 +82,10 @@ class ReplayBuffer {
   int size_ = 0;
   RowMatrix states_;
   RowMatrix next_states_;
-  std::vector<int> actions_;
+  std::vector<std::uint16_t> actions_;
   std::vector<float> rewards_;
   std::vector<std::uint8_t> terminated_;
-  std::vector<std::uint8_t> masks_;         // capacity x k
+  std::vector<std::uint64_t> mask_bits_;    // capacity x k bits, slot-major
   std::vector<std::uint8_t> episode_mask_;  // k, MaskDraw::per_episode's current mask
   bool episode_mask_drawn_ = false;
   mutable std::vector<int> sampled_;  // scratch of sample()
