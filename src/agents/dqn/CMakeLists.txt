@@ -8,7 +8,7 @@ if(HDRL_WITH_TORCH)
   # DqnAgent directly. Position-independent, with the libraries it needs, to go into the module.
   add_library(hdrl_dqn STATIC dqn_agent.cpp)
   target_link_libraries(hdrl_dqn PUBLIC hdrl_off_policy PRIVATE torch fmt::fmt ${hdrl_own_code})
-  set_target_properties(hdrl_dqn hdrl_replay hdrl_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(hdrl_dqn hdrl_replay PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
   add_library(hdrl_dqn_plugin MODULE dqn_plugin.cpp)
   target_link_libraries(hdrl_dqn_plugin PRIVATE hdrl_dqn ${hdrl_own_code})
@@ -17,11 +17,8 @@ if(HDRL_WITH_TORCH)
 
   add_library(hdrl_dqn_factory STATIC dqn_loader.cpp)
   target_compile_definitions(hdrl_dqn_factory PRIVATE
-    HDRL_DQN_PLUGIN_NAME="$<TARGET_FILE_NAME:hdrl_dqn_plugin>"
-    HDRL_DQN_PLUGIN_FROM_BIN="${HDRL_PLUGINS_FROM_BIN}"
-    HDRL_DQN_PLUGIN_INSTALL_DIR="${HDRL_PLUGINS_INSTALL_DIR}")
-  target_link_libraries(hdrl_dqn_factory PUBLIC hdrl_core PRIVATE fmt::fmt ${CMAKE_DL_LIBS}
-    ${hdrl_own_code})
+    HDRL_DQN_PLUGIN_NAME="$<TARGET_FILE_NAME:hdrl_dqn_plugin>")
+  target_link_libraries(hdrl_dqn_factory PUBLIC hdrl_core PRIVATE ${hdrl_own_code})
   add_dependencies(hdrl_dqn_factory hdrl_dqn_plugin)
 else()
   add_library(hdrl_dqn_factory STATIC dqn_unavailable.cpp)
