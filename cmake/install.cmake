@@ -1,4 +1,4 @@
-# `cmake --install`: the command, the DQN plugin, the libraries and headers, and the package files
+# `cmake --install`: the command, its plugins (DQN, render, MPI), the libraries and headers, and the package files
 # that let another project use them: find_package(hdrl) with hdrl::hdrl, or pkg-config's hdrl.
 include(CMakePackageConfigHelpers)
 
@@ -29,6 +29,12 @@ install(TARGETS ${hdrl_static_libraries} hdrl_all EXPORT hdrlTargets
 install(TARGETS hdrl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(HDRL_WITH_TORCH)
   install(TARGETS hdrl_dqn_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/hdrl)
+endif()
+if(HDRL_WITH_RENDER)
+  install(TARGETS hdrl_render_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/hdrl)
+endif()
+if(HDRL_WITH_MPI)
+  install(TARGETS hdrl_mpi_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/hdrl)
 endif()
 # dqn_agent.hpp is the plugin's own: its library is inside the plugin, not installed.
 install(DIRECTORY include/hdrl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}

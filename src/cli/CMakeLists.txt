@@ -22,14 +22,23 @@ if(HDRL_WITH_MPI)
     message(FATAL_ERROR "HDRL_WITH_MPI needs MPI: install Open MPI (Debian: openmpi-bin, "
       "libopenmpi-dev; scripts/setup-debian.sh does), or configure with -DHDRL_WITH_MPI=OFF.")
   endif()
-  target_sources(hdrl PRIVATE mpi_job.cpp)
-  target_link_libraries(hdrl PRIVATE MPI::MPI_CXX)
+  # libhdrl_mpi_plugin.so, beside hdrl in bin/ and installed in lib/hdrl (hdrl/plugin.hpp).
+  add_library(hdrl_mpi_plugin MODULE mpi_job.cpp)
+  target_link_libraries(hdrl_mpi_plugin PRIVATE hdrl_core fmt::fmt MPI::MPI_CXX ${hdrl_own_code})
+  set_target_properties(hdrl_mpi_plugin PROPERTIES PREFIX "lib"
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  target_sources(hdrl PRIVATE mpi_job_loader.cpp)
+  set_source_files_properties(mpi_job_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+    "HDRL_MPI_PLUGIN_NAME=\"$<TARGET_FILE_NAME:hdrl_mpi_plugin>\"")
+  add_dependencies(hdrl hdrl_mpi_plugin)
 else()
   target_sources(hdrl PRIVATE mpi_job_unavailable.cpp)
 endif()
 if(HDRL_WITH_RENDER)
   target_sources(hdrl PRIVATE render_pictures.cpp)
-  target_link_libraries(hdrl PRIVATE hdrl_render)
+  set_source_files_properties(render_pictures.cpp PROPERTIES COMPILE_DEFINITIONS
+    "HDRL_RENDER_PLUGIN_NAME=\"$<TARGET_FILE_NAME:hdrl_render_plugin>\"")
+  add_dependencies(hdrl hdrl_render_plugin)
 else()
   target_sources(hdrl PRIVATE render_pictures_unavailable.cpp)
 endif()

@@ -1,4 +1,4 @@
-// MpiJob on MPI. Rank 0 hands out the plan's indices from a thread of its own while its main
+// MpiJob on MPI, the MPI plugin's code. Rank 0 hands out the plan's indices from a thread of its own while its main
 // thread runs trials like every other rank; no other thread calls MPI meanwhile, which is all
 // that MPI_THREAD_SERIALIZED asks.
 
@@ -11,7 +11,6 @@
 #include <thread>
 
 #include "hdrl/error.hpp"
-#include "mpi_launcher.hpp"
 
 namespace hdrl::cli {
 namespace {
@@ -143,9 +142,7 @@ class OpenMpiJob final : public MpiJob {
 
 }  // namespace
 
-std::unique_ptr<MpiJob> MpiJob::join() {
-  if (!started_by_job_launcher()) return nullptr;
-  return std::make_unique<OpenMpiJob>();
-}
-
 }  // namespace hdrl::cli
+
+// The MPI plugin's entry point (mpi_job_loader.cpp): joins the job this process was started in.
+extern "C" hdrl::cli::MpiJob* hdrl_join_mpi_job() { return new hdrl::cli::OpenMpiJob(); }

@@ -7,6 +7,7 @@
 
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"
+#include "hdrl/plugin.hpp"
 #include "hdrl/render/render_episodes.hpp"
 
 namespace hdrl::cli {
@@ -22,7 +23,15 @@ void render_pictures(const RenderArgs& args) {
                         .width = args.width,
                         .height = args.height,
                         .overwrite = args.overwrite};
-  const RenderedEpisodes rendered = render_episodes(*env, *chosen.policy, plan, args.out);
+  using RenderEpisodes =
+      void (*)(Env&, Agent&, const RenderPlan&, const std::filesystem::path&, RenderedEpisodes&);
+  const auto render_in_plugin =
+      reinterpret_cast<RenderEpisodes>(load_plugin_entry({.what = "the renderer",
+                                                          .file_name = HDRL_RENDER_PLUGIN_NAME,
+                                                          .path_variable = "HDRL_RENDER_PLUGIN"},
+                                                         "hdrl_render_episodes"));
+  RenderedEpisodes rendered;
+  render_in_plugin(*env, *chosen.policy, plan, args.out, rendered);
 
   const std::size_t episodes = rendered.returns.size();
   const char* plural = episodes == 1 ? "" : "s";
