@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
 
 #include "hdrl/error.hpp"
 
@@ -21,6 +22,14 @@ int checked_capacity(int capacity, int observation_size, int members) {
   return capacity;
 }
 
+// Bit for bit, so that -0 and 0 differ and a NaN equals itself: the s' that sampling returns is
+// exactly the one added.
+bool same_bits(std::span<const float> left, const Eigen::Ref<const Eigen::RowVectorXf>& right) {
+  return std::equal(left.begin(), left.end(), right.data(), [](float a, float b) {
+    return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
+  });
+}
+
 }  // namespace
 
 ReplayBuffer::ReplayBuffer(int capacity, int observation_size, int members, double mask_prob,
@@ -31,12 +40,13 @@ ReplayBuffer::ReplayBuffer(int capacity, int observation_size, int members, doub
       mask_prob_(mask_prob),
       mask_draw_(mask_draw),
       states_(capacity, observation_size),
-      next_states_(capacity, observation_size),
+      next_states_apart_(capacity, observation_size),
+      next_state_apart_(static_cast<std::size_t>(capacity)),
+      pending_next_state_(observation_size),
       actions_(static_cast<std::size_t>(capacity)),
       rewards_(static_cast<std::size_t>(capacity)),
       terminated_(static_cast<std::size_t>(capacity)),
-      mask_bits_((static_cast<std::size_t>(capacity) * static_cast<std::size_t>(members) + 63) / 64,
-                 ~std::uint64_t{0}),
+      mask_bits_(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(members), true),
       episode_mask_(static_cast<std::size_t>(members), 1) {}
 
 int ReplayBuffer::add(std::span<const float> state, int action, double reward,
@@ -49,10 +59,10 @@ int ReplayBuffer::add(std::span<const float> state, int action, double reward,
   if (action < 0 || action > kMaxAction) {
     throw Error(fmt::format("replay buffer stores actions 0 to {}, got {}", kMaxAction, action));
   }
+  settle_newest_next_state(state);
   const auto slot = static_cast<std::size_t>(next_);
   states_.row(next_) = Eigen::Map<const Eigen::RowVectorXf>(state.data(), observation_size_);
-  next_states_.row(next_) =
-      Eigen::Map<const Eigen::RowVectorXf>(next_state.data(), observation_size_);
+  pending_next_state_ = Eigen::Map<const Eigen::RowVectorXf>(next_state.data(), observation_size_);
   actions_[slot] = static_cast<std::uint16_t>(action);
   rewards_[slot] = static_cast<float>(reward);
   terminated_[slot] = terminated ? 1 : 0;
@@ -60,6 +70,20 @@ int ReplayBuffer::add(std::span<const float> state, int action, double reward,
   next_ = (next_ + 1) % capacity_;
   size_ = std::min(size_ + 1, capacity_);
   return static_cast<int>(slot);
+}
+
+void ReplayBuffer::settle_newest_next_state(std::span<const float> next_transitions_state) {
+  if (size_ == 0) return;
+  const int newest = newest_slot();
+  const bool apart = !same_bits(next_transitions_state, pending_next_state_);
+  next_state_apart_[static_cast<std::size_t>(newest)] = apart;
+  if (apart) next_states_apart_.row(newest) = pending_next_state_;
+}
+
+Eigen::Ref<const Eigen::RowVectorXf> ReplayBuffer::next_state(int slot) const {
+  if (slot == newest_slot()) return pending_next_state_;
+  if (next_state_apart_[static_cast<std::size_t>(slot)]) return next_states_apart_.row(slot);
+  return states_.row((slot + 1) % capacity_);
 }
 
 void ReplayBuffer::draw_mask(Pcg64& mask_rng, std::size_t slot) {
@@ -107,7 +131,7 @@ void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
     const auto slot = static_cast<std::size_t>(index);
     const auto row = static_cast<std::size_t>(b);
     out.states.row(b) = states_.row(index);
-    out.next_states.row(b) = next_states_.row(index);
+    out.next_states.row(b) = next_state(index);
     out.actions[row] = actions_[slot];
     out.rewards[row] = rewards_[slot];
     out.terminated[row] = terminated_[slot];
@@ -132,7 +156,10 @@ void ReplayBuffer::save(ByteWriter& out) const {
   const auto stored = static_cast<std::size_t>(size_);
   const auto values = stored * static_cast<std::size_t>(observation_size_);
   out.put_array(std::span<const float>(states_.data(), values));
-  out.put_array(std::span<const float>(next_states_.data(), values));
+  const auto width = static_cast<std::size_t>(observation_size_);
+  out.put_array_of<float>(values, [this, width](std::size_t i) {
+    return next_state(static_cast<int>(i / width))(static_cast<Eigen::Index>(i % width));
+  });
   // Actions as int and masks a byte per bit, as the format has them since before the buffer
   // stored them narrower.
   out.put_array_of<int>(stored, [this](std::size_t i) { return int{actions_[i]}; });
@@ -160,7 +187,25 @@ void ReplayBuffer::load(ByteReader& in) {
   const auto stored = static_cast<std::size_t>(size);
   const auto values = stored * static_cast<std::size_t>(observation_size_);
   in.get_array_into(std::span<float>(states_.data(), values), "replay states");
-  in.get_array_into(std::span<float>(next_states_.data(), values), "replay next states");
+  // Each s' kept as add() keeps it: the newest's aside, the others apart unless they are the
+  // next slot's s. The states are in already.
+  const auto width = static_cast<std::size_t>(observation_size_);
+  const int newest = (next - 1 + capacity_) % capacity_;
+  Eigen::RowVectorXf read(observation_size_);
+  in.get_array_of<float>(values, "replay next states", [&](std::size_t i, float value) {
+    read(static_cast<Eigen::Index>(i % width)) = value;
+    if (i % width != width - 1) return;
+    const int slot = static_cast<int>(i / width);
+    if (slot == newest) {
+      pending_next_state_ = read;
+      return;
+    }
+    const int following = (slot + 1) % capacity_;
+    const bool apart =
+        !same_bits(std::span<const float>(states_.row(following).data(), width), read);
+    next_state_apart_[static_cast<std::size_t>(slot)] = apart;
+    if (apart) next_states_apart_.row(slot) = read;
+  });
   in.get_array_of<int>(stored, "replay actions", [this, &in](std::size_t i, int action) {
     if (action < 0 || action > kMaxAction) {
       in.fail(fmt::format("a replay action is {}, outside 0 to {}", action, kMaxAction));

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -279,6 +281,77 @@ TEST(ReplayBuffer, SavesActionsAsIntsAndMaskBitsAsBytes) {
     for (const auto bit : mask_of(saved, slot)) expected_masks.push_back(bit);
   }
   EXPECT_EQ(in.get_array<std::uint8_t>("masks"), expected_masks);
+}
+
+// Episodes of 3, 4, 1 and 5 steps on a line, each step's s' the next step's s, into a buffer of
+// 5: the s' that continue and the ones that end an episode (stored apart) both come back as
+// added, also where the ring wraps, after a reload, and down to the sign of a zero.
+class EpisodesInAReplayBuffer : public ::testing::Test {
+ protected:
+  static constexpr int kCapacity = 5;
+  struct Added {
+    std::vector<float> state, next_state;
+  };
+
+  void SetUp() override {
+    float position = 0.0F;
+    for (const int length : {3, 4, 1, 5}) {
+      position += 100.0F;  // a reset elsewhere
+      for (int step = 0; step < length; ++step) {
+        add({position, 1.0F}, {position + 1.0F, step + 1 == length ? -0.0F : 1.0F});
+        position += 1.0F;
+      }
+    }
+  }
+  void add(std::vector<float> state, std::vector<float> next_state) {
+    const int slot = buffer_.add(state, 0, 0.0, next_state, false, mask_rng_);
+    added_[slot] = {std::move(state), std::move(next_state)};
+  }
+  // Every slot's transition as sampled, checked bit for bit against what was added there.
+  static void expect_as_added(const ReplayBuffer& buffer, const std::map<int, Added>& added) {
+    const Minibatch batch = sample_of(buffer, 200, 5);
+    std::set<int> seen;
+    for (int b = 0; b < 200; ++b) {
+      const Added& expected = added.at(batch.slots[static_cast<std::size_t>(b)]);
+      seen.insert(batch.slots[static_cast<std::size_t>(b)]);
+      for (int j = 0; j < kObservationSize; ++j) {
+        EXPECT_EQ(std::bit_cast<std::uint32_t>(batch.next_states(b, j)),
+                  std::bit_cast<std::uint32_t>(expected.next_state[static_cast<std::size_t>(j)]))
+            << "slot " << batch.slots[static_cast<std::size_t>(b)] << " entry " << j;
+        EXPECT_EQ(batch.states(b, j), expected.state[static_cast<std::size_t>(j)]);
+      }
+    }
+    EXPECT_EQ(seen.size(), static_cast<std::size_t>(kCapacity));
+  }
+
+  ReplayBuffer buffer_{kCapacity, kObservationSize, 1, 1.0};
+  Pcg64 mask_rng_{0};
+  std::map<int, Added> added_;
+};
+
+TEST_F(EpisodesInAReplayBuffer, ReturnsEveryNextStateAsAdded) { expect_as_added(buffer_, added_); }
+
+TEST_F(EpisodesInAReplayBuffer, ReturnsEveryNextStateAsAddedAfterAReload) {
+  ByteWriter out;
+  buffer_.save(out);
+  ReplayBuffer loaded(kCapacity, kObservationSize, 1, 1.0);
+  ByteReader in(out.bytes(), "test");
+  loaded.load(in);
+  expect_as_added(loaded, added_);
+  // And goes on from there as the saved one does: a step that continues the last episode (its
+  // s' was {413, -0}), then one that starts elsewhere.
+  for (ReplayBuffer* buffer : {&buffer_, &loaded}) {
+    buffer->add(std::vector<float>{413.0F, -0.0F}, 0, 0.0, std::vector<float>{7.0F, 7.0F}, false,
+                mask_rng_);
+    buffer->add(std::vector<float>{8.0F, 8.0F}, 0, 0.0, std::vector<float>{9.0F, 9.0F}, false,
+                mask_rng_);
+  }
+  EXPECT_EQ(sample_of(loaded, 50, 9).next_states, sample_of(buffer_, 50, 9).next_states);
+}
+
+TEST_F(EpisodesInAReplayBuffer, TellsANextStateOfMinusZeroFromAFollowingStateOfZero) {
+  add({413.0F, 0.0F}, {414.0F, 1.0F});  // the last s' was {413, -0}
+  expect_as_added(buffer_, added_);
 }
 
 TEST(ReplayBuffer, RejectsSamplingWhenEmpty) {

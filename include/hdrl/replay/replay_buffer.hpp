@@ -2,7 +2,10 @@
 
 // Experience replay with bootstrap masks (docs/method.md §4). It stores raw observations, never
 // hypervectors, and what a transition needs and no more: a 16-bit action, one bit per mask
-// entry, so memory stays small (FeatureStore keeps hypervectors beside it when asked to).
+// entry, and each observation once where it can, so memory stays small (FeatureStore keeps
+// hypervectors beside it when asked to). Within an episode a transition's s' is the next one's s,
+// so an s' is kept apart only where the next transition starts elsewhere (an episode's end):
+// the buffer sees that by comparing the two bit for bit, and sampling returns what was added.
 // By default every stored transition gets its own Bernoulli(p) mask over the k sub-models, drawn
 // once when it is stored; MaskDraw::per_episode gives all transitions of an episode one mask.
 
@@ -63,15 +66,16 @@ class ReplayBuffer {
     return slot * static_cast<std::size_t>(members_) + static_cast<std::size_t>(member);
   }
   bool mask_bit(std::size_t slot, int member) const {
-    const std::size_t bit = mask_bit_index(slot, member);
-    return ((mask_bits_[bit / 64] >> (bit % 64)) & 1U) != 0;
+    return mask_bits_[mask_bit_index(slot, member)];
   }
   void set_mask_bit(std::size_t slot, int member, bool value) {
-    const std::size_t bit = mask_bit_index(slot, member);
-    const std::uint64_t selector = std::uint64_t{1} << (bit % 64);
-    mask_bits_[bit / 64] =
-        value ? mask_bits_[bit / 64] | selector : mask_bits_[bit / 64] & ~selector;
+    mask_bits_[mask_bit_index(slot, member)] = value;
   }
+  int newest_slot() const { return (next_ - 1 + capacity_) % capacity_; }
+  // The newest transition's s', kept aside until the next add() shows whether it is that
+  // transition's s; if not, it goes to next_states_apart_.
+  void settle_newest_next_state(std::span<const float> next_transitions_state);
+  Eigen::Ref<const Eigen::RowVectorXf> next_state(int slot) const;
 
   int capacity_;
   int observation_size_;
@@ -81,11 +85,15 @@ class ReplayBuffer {
   int next_ = 0;
   int size_ = 0;
   RowMatrix states_;
-  RowMatrix next_states_;
+  // Row `slot` holds that slot's s' when next_state_apart_[slot]. Its pages are touched only
+  // where an episode ends, so a task of long episodes pays little for it.
+  RowMatrix next_states_apart_;
+  std::vector<bool> next_state_apart_;
+  Eigen::RowVectorXf pending_next_state_;  // the newest transition's next state
   std::vector<std::uint16_t> actions_;
   std::vector<float> rewards_;
   std::vector<std::uint8_t> terminated_;
-  std::vector<std::uint64_t> mask_bits_;    // capacity x k bits, slot-major
+  std::vector<bool> mask_bits_;             // capacity x k, slot-major
   std::vector<std::uint8_t> episode_mask_;  // k, MaskDraw::per_episode's current mask
   bool episode_mask_drawn_ = false;
   mutable std::vector<int> sampled_;  // scratch of sample()
