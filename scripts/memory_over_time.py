@@ -7,6 +7,9 @@ reads the process's VmRSS from /proc every --every seconds together with the run
 OUT.png. The replay buffer stores raw observations and fills within its capacity (100 000
 transitions by default), so after that the curve should be flat.
 
+It prints the range of the samples once the buffer is full and the run's peak: the kernel's
+high-water mark (VmHWM) at the last sample, which also counts what happened between samples.
+
 Usage: memory_over_time.py HDRL OUT [--algo bqhd] [--env CartPole-long] [--steps 1000000]
 """
 import argparse
@@ -17,12 +20,25 @@ import tempfile
 import time
 
 
-def rss_mib(pid):
-    with open(f"/proc/{pid}/status") as status:
-        for line in status:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1]) / 1024.0
+def status_mib(pid, field):
+    try:
+        with open(f"/proc/{pid}/status") as status:
+            for line in status:
+                if line.startswith(field):
+                    return int(line.split()[1]) / 1024.0
+    except FileNotFoundError:  # it has just exited
+        pass
     return None
+
+
+def rss_mib(pid):
+    return status_mib(pid, "VmRSS:")
+
+
+def high_water_mib(pid):
+    """VmHWM: the most the process has held since its exec (a fork's rusage would also count
+    the pages of this Python, which the child held until it exec'd hdrl)."""
+    return status_mib(pid, "VmHWM:")
 
 
 def steps_so_far(episodes_csv):
@@ -44,6 +60,8 @@ def main():
     parser.add_argument("--env", default="CartPole-long")
     parser.add_argument("--steps", type=int, default=1_000_000)
     parser.add_argument("--every", type=float, default=2.0, help="seconds between samples")
+    parser.add_argument("--full-after", type=int, default=100_000,
+                        help="steps after which the replay buffer is full (its capacity)")
     args = parser.parse_args()
 
     with tempfile.TemporaryDirectory() as run:
@@ -52,10 +70,12 @@ def main():
              "--seed", "0", "--out", run], stdout=subprocess.DEVNULL)
         start = time.monotonic()
         samples = []
+        peak = 0.0
         while process.poll() is None:
             rss = rss_mib(process.pid)
             if rss is not None:
                 samples.append((time.monotonic() - start, steps_so_far(f"{run}/episodes.csv"), rss))
+            peak = max(peak, high_water_mib(process.pid) or 0.0)
             time.sleep(args.every)
         if process.returncode != 0:
             raise SystemExit(f"hdrl train exited with {process.returncode}")
@@ -76,10 +96,11 @@ def main():
     axes.set_title(f"{args.algo} on {args.env}, defaults, seed 0")
     figure.tight_layout()
     figure.savefig(f"{args.out}.png", dpi=120)
-    after_fill = [rss for _, steps, rss in samples if steps >= 200_000]
+    after_fill = [rss for _, steps, rss in samples if steps >= args.full_after]
     if after_fill:
-        print(f"after 200 000 steps: {min(after_fill):.1f} to {max(after_fill):.1f} MiB "
+        print(f"after {args.full_after} steps: {min(after_fill):.1f} to {max(after_fill):.1f} MiB "
               f"over {len(after_fill)} samples")
+    print(f"peak resident memory: {peak:.2f} MiB ({peak * 1024 * 1024 / 1e6:.2f} MB)")
 
 
 if __name__ == "__main__":
