@@ -74,10 +74,14 @@ int ReplayBuffer::add(std::span<const float> state, int action, double reward,
 
 void ReplayBuffer::settle_newest_next_state(std::span<const float> next_transitions_state) {
   if (size_ == 0) return;
-  const int newest = newest_slot();
-  const bool apart = !same_bits(next_transitions_state, pending_next_state_);
-  next_state_apart_[static_cast<std::size_t>(newest)] = apart;
-  if (apart) next_states_apart_.row(newest) = pending_next_state_;
+  keep_next_state(newest_slot(), pending_next_state_, next_transitions_state);
+}
+
+void ReplayBuffer::keep_next_state(int slot, const Eigen::RowVectorXf& next_state,
+                                   std::span<const float> following_state) {
+  const bool apart = !same_bits(following_state, next_state);
+  next_state_apart_[static_cast<std::size_t>(slot)] = apart;
+  if (apart) next_states_apart_.row(slot) = next_state;
 }
 
 Eigen::Ref<const Eigen::RowVectorXf> ReplayBuffer::next_state(int slot) const {
@@ -201,10 +205,7 @@ void ReplayBuffer::load(ByteReader& in) {
       return;
     }
     const int following = (slot + 1) % capacity_;
-    const bool apart =
-        !same_bits(std::span<const float>(states_.row(following).data(), width), read);
-    next_state_apart_[static_cast<std::size_t>(slot)] = apart;
-    if (apart) next_states_apart_.row(slot) = read;
+    keep_next_state(slot, read, std::span<const float>(states_.row(following).data(), width));
   });
   in.get_array_of<int>(stored, "replay actions", [this, &in](std::size_t i, int action) {
     if (action < 0 || action > kMaxAction) {

@@ -75,6 +75,9 @@ class ReplayBuffer {
   // The newest transition's s', kept aside until the next add() shows whether it is that
   // transition's s; if not, it goes to next_states_apart_.
   void settle_newest_next_state(std::span<const float> next_transitions_state);
+  // Slot's s' is stored apart unless it is, bit for bit, the following slot's s.
+  void keep_next_state(int slot, const Eigen::RowVectorXf& next_state,
+                       std::span<const float> following_state);
   Eigen::Ref<const Eigen::RowVectorXf> next_state(int slot) const;
 
   int capacity_;
