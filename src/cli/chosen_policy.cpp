@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
+
 #include "env_options.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"
@@ -54,6 +56,22 @@ PolicyOnEnv fixed_policy(const PolicyOptions& options) {
 }
 
 }  // namespace
+
+PolicyFlags add_policy_options(CLI::App& cmd, PolicyOptions& choice) {
+  auto* policy = cmd.add_option("--policy", choice.policy,
+                                "Policy: heuristic (LunarLander only) or random (any environment)");
+  cmd.add_option("--env", choice.env,
+                 "Environment name (see `hdrl envs`); with --checkpoint, the run's own by default");
+  auto* checkpoint = cmd.add_option(
+      "--checkpoint", choice.checkpoint,
+      "A training run's directory: its saved agent acts greedily (an ensemble by majority vote)");
+  cmd.add_option("--member", choice.member,
+                 "With --checkpoint: sub-model I of the ensemble acts alone, instead of the vote")
+      ->needs(checkpoint);
+  checkpoint->excludes(policy);
+  cmd.add_option("--env-opt", choice.env_opts, "Environment option: key=value (repeatable)");
+  return {policy, checkpoint};
+}
 
 PolicyOnEnv choose_policy(const PolicyOptions& options) {
   return options.checkpoint.empty() ? fixed_policy(options) : trained_policy(options);

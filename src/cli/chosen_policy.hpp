@@ -12,6 +12,11 @@
 #include "hdrl/agent.hpp"
 #include "hdrl/env.hpp"
 
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
+
 namespace hdrl::cli {
 
 struct PolicyOptions {
@@ -32,6 +37,15 @@ struct PolicyOnEnv {
   std::string env;
   EnvOptions env_options;
 };
+
+// The options that choose a policy in every verb that runs one: --policy, --env, --checkpoint
+// (which excludes --policy), --member and --env-opt. Returns --policy and --checkpoint, for a
+// verb's own exclusions.
+struct PolicyFlags {
+  CLI::Option* policy;
+  CLI::Option* checkpoint;
+};
+PolicyFlags add_policy_options(CLI::App& cmd, PolicyOptions& choice);
 
 // Throws hdrl::Error naming the problem: no environment for a fixed policy, a checkpoint that
 // does not load, an environment of other shapes than the trained agent's.

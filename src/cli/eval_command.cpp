@@ -120,29 +120,16 @@ void add_eval_command(CLI::App& app) {
       "eval",
       "Run a fixed policy, or a trained agent's greedy policy, and record the episodes as `train` "
       "does");
-  auto* policy =
-      cmd->add_option("--policy", args->choice.policy,
-                      "Policy: heuristic (LunarLander only) or random (any environment)");
-  cmd->add_option(
-      "--env", args->choice.env,
-      "Environment name (see `hdrl envs`); with --checkpoint, the run's own by default");
+  const auto [policy, checkpoint] = add_policy_options(*cmd, args->choice);
   cmd->add_option("--episodes", args->episodes, "Number of episodes")->required();
   cmd->add_option("--seed", args->choice.seed, "Seed of the environment and the random policy")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "Output directory for episodes.csv and summary.json")
       ->required();
-  cmd->add_option("--env-opt", args->choice.env_opts, "Environment option: key=value (repeatable)");
-  auto* checkpoint = cmd->add_option(
-      "--checkpoint", args->choice.checkpoint,
-      "A training run's directory: its saved agent acts greedily (an ensemble by majority vote)");
-  cmd->add_option("--member", args->choice.member,
-                  "With --checkpoint: sub-model I of the ensemble acts alone, instead of the vote")
-      ->needs(checkpoint);
   auto* library = cmd->add_option(
       "--policy-library", args->choice.policy_library,
       "An exported policy (hdrl export) compiled as a shared library: cc -std=c99 -O2 -shared "
       "-fPIC hdrl_policy.c -lm -o policy.so");
-  checkpoint->excludes(policy);
   library->excludes(policy, checkpoint);
   cmd->add_flag("--overwrite", args->overwrite, "Replace a run already in --out");
   cmd->callback([args] {

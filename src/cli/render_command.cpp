@@ -15,20 +15,7 @@ void add_render_command(CLI::App& app) {
       "render",
       "Draw a fixed policy's, or a trained agent's greedy, episodes: DIR/frame-00000.png, ... and "
       "DIR/episode.gif");
-  auto* policy =
-      cmd->add_option("--policy", args->choice.policy,
-                      "Policy: heuristic (LunarLander only) or random (any environment)");
-  cmd->add_option(
-      "--env", args->choice.env,
-      "Environment name (see `hdrl envs`); with --checkpoint, the run's own by default");
-  auto* checkpoint = cmd->add_option(
-      "--checkpoint", args->choice.checkpoint,
-      "A training run's directory: its saved agent acts greedily (an ensemble by majority vote)");
-  cmd->add_option("--member", args->choice.member,
-                  "With --checkpoint: sub-model I of the ensemble acts alone, instead of the vote")
-      ->needs(checkpoint);
-  checkpoint->excludes(policy);
-  cmd->add_option("--env-opt", args->choice.env_opts, "Environment option: key=value (repeatable)");
+  add_policy_options(*cmd, args->choice);
   cmd->add_option("--out", args->out, "Directory for the frames and the GIF (new or empty)")
       ->required();
   cmd->add_option("--seed", args->choice.seed,
