@@ -23,10 +23,7 @@ if(HDRL_WITH_MPI)
       "libopenmpi-dev; scripts/setup-debian.sh does), or configure with -DHDRL_WITH_MPI=OFF.")
   endif()
   # libhdrl_mpi_plugin.so, beside hdrl in bin/ and installed in lib/hdrl (hdrl/plugin.hpp).
-  add_library(hdrl_mpi_plugin MODULE mpi_job.cpp)
-  target_link_libraries(hdrl_mpi_plugin PRIVATE hdrl_core fmt::fmt MPI::MPI_CXX ${hdrl_own_code})
-  set_target_properties(hdrl_mpi_plugin PROPERTIES PREFIX "lib"
-    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  hdrl_add_plugin(hdrl_mpi_plugin mpi_job.cpp hdrl_core fmt::fmt MPI::MPI_CXX)
   target_sources(hdrl PRIVATE mpi_job_loader.cpp)
   set_source_files_properties(mpi_job_loader.cpp PROPERTIES COMPILE_DEFINITIONS
     "HDRL_MPI_PLUGIN_NAME=\"$<TARGET_FILE_NAME:hdrl_mpi_plugin>\"")

@@ -12,7 +12,4 @@ target_link_libraries(hdrl_render PUBLIC hdrl_core
 
 # libhdrl_render_plugin.so, beside hdrl in bin/ and installed in lib/hdrl (hdrl/plugin.hpp).
 set_target_properties(hdrl_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
-add_library(hdrl_render_plugin MODULE render_plugin.cpp)
-target_link_libraries(hdrl_render_plugin PRIVATE hdrl_render ${hdrl_own_code})
-set_target_properties(hdrl_render_plugin PROPERTIES PREFIX "lib"
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+hdrl_add_plugin(hdrl_render_plugin render_plugin.cpp hdrl_render)

@@ -10,10 +10,7 @@ if(HDRL_WITH_TORCH)
   target_link_libraries(hdrl_dqn PUBLIC hdrl_off_policy PRIVATE torch fmt::fmt ${hdrl_own_code})
   set_target_properties(hdrl_dqn hdrl_replay PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-  add_library(hdrl_dqn_plugin MODULE dqn_plugin.cpp)
-  target_link_libraries(hdrl_dqn_plugin PRIVATE hdrl_dqn ${hdrl_own_code})
-  set_target_properties(hdrl_dqn_plugin PROPERTIES PREFIX "lib"
-    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  hdrl_add_plugin(hdrl_dqn_plugin dqn_plugin.cpp hdrl_dqn)
 
   add_library(hdrl_dqn_factory STATIC dqn_loader.cpp)
   target_compile_definitions(hdrl_dqn_factory PRIVATE
