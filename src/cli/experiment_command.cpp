@@ -73,6 +73,13 @@ std::string status_text(const RunStatus& status) {
                          : "time left unknown until a trial finishes");
 }
 
+// How a trial ended, for the progress lines of one process and of an MPI job alike.
+std::string trial_outcome(const Trial& trial, int exit_code, double seconds) {
+  return fmt::format("{} {} in {}", label(trial),
+                     exit_code == 0 ? "done" : fmt::format("FAILED (exit {})", exit_code),
+                     duration(seconds));
+}
+
 // One line per trial; on a terminal also a live line of the run's state below them.
 void run_with_progress(const std::vector<Trial>& pending, std::size_t finished_before, int jobs,
                        const fs::path& out) {
@@ -80,10 +87,8 @@ void run_with_progress(const std::vector<Trial>& pending, std::size_t finished_b
   const TrialEvents events{
       .finished =
           [&](const Trial& trial, int exit_code, double seconds, const RunStatus& status) {
-            line.print(
-                fmt::format("[{}/{}] {} {} in {} · {}", status.done, status.total, label(trial),
-                            exit_code == 0 ? "done" : fmt::format("FAILED (exit {})", exit_code),
-                            duration(seconds), status_text(status)));
+            line.print(fmt::format("[{}/{}] {} · {}", status.done, status.total,
+                                   trial_outcome(trial, exit_code, seconds), status_text(status)));
           },
       .tick = isatty(STDOUT_FILENO) == 1
                   ? std::function<void(const RunStatus&)>(
@@ -124,10 +129,8 @@ bool run_in_job(MpiJob& job, const ExperimentSpec& spec, const std::vector<Trial
   const TrialEvents events{
       .finished =
           [&](const Trial& trial, int exit_code, double seconds, const RunStatus&) {
-            std::cout << fmt::format(
-                             "[rank {}] {} {} in {}\n", job.rank(), label(trial),
-                             exit_code == 0 ? "done" : fmt::format("FAILED (exit {})", exit_code),
-                             duration(seconds))
+            std::cout << fmt::format("[rank {}] {}\n", job.rank(),
+                                     trial_outcome(trial, exit_code, seconds))
                       << std::flush;
           },
       .tick = {}};
