@@ -6,7 +6,6 @@
 #include <numbers>
 
 #include "hdrl/error.hpp"
-#include "hdrl/hdc/kernels.hpp"
 #include "hdrl/hdc/matrix_io.hpp"
 
 namespace hdrl {
@@ -53,10 +52,12 @@ void PhasorEncoder::encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix&
   if (has_one_nonzero_at_most_per_row(states)) {
     scale_nonzero_rows(states, phases);
   } else {
-    kernels().assign_product(writable_view_of(phases), view_of(states), view_of(theta_));
+    phases.noalias() = states * theta_;
   }
+  phases.rowwise() += bias_;
   features.resize(rows, 2 * d);
-  kernels().phasor_features(view_of(phases), bias_.data(), writable_view_of(features));
+  features.leftCols(d) = phases.array().cos();
+  features.rightCols(d) = phases.array().sin();
 }
 
 bool PhasorEncoder::has_one_nonzero_at_most_per_row(const Eigen::Ref<const RowMatrix>& states) {
