@@ -17,6 +17,7 @@ add_executable(hdrl
   render_command.cpp)
 target_link_libraries(hdrl PRIVATE hdrl::hdrl CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   ${hdrl_own_code})
+target_compile_definitions(hdrl PRIVATE HDRL_VERSION="${PROJECT_VERSION}")
 if(HDRL_WITH_MPI)
   if(NOT MPI_CXX_FOUND)
     message(FATAL_ERROR "HDRL_WITH_MPI needs MPI: install Open MPI (Debian: openmpi-bin, "

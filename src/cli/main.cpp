@@ -1,3 +1,5 @@
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
@@ -5,6 +7,7 @@
 
 #include "commands.hpp"
 #include "hdrl/error.hpp"
+#include "hdrl/hdc/kernels.hpp"
 
 namespace {
 
@@ -26,6 +29,9 @@ int main(int argc, char** argv) {
   CLI::App app{"hdrl: hyperdimensional reinforcement learning (QHD, TQHD, BQHD)", "hdrl"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Help for every verb");
+  app.set_version_flag("--version", [] {
+    return fmt::format("hdrl {} (kernels: {})", HDRL_VERSION, hdrl::kernels().name);
+  });
   hdrl::cli::add_train_command(app);
   hdrl::cli::add_rollout_command(app);
   hdrl::cli::add_envs_command(app);
@@ -36,6 +42,7 @@ int main(int argc, char** argv) {
   hdrl::cli::add_plot_command(app);
   hdrl::cli::add_render_command(app);
   try {
+    hdrl::kernels();  // a bad HDRL_KERNELS is named before any work starts
     reject_unknown_verb(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -17,6 +17,7 @@
 #include "hdrl/config.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"
+#include "hdrl/hdc/kernels.hpp"
 #include "hdrl/run/recorded_training.hpp"
 #include "hdrl/run/run_recorder.hpp"
 #include "hdrl/run/task_defaults.hpp"
@@ -144,10 +145,10 @@ void train(const TrainArgs& args, const Config& config, RunStart start) {
   // the last checkpoint, from which --resume ends the run again as it ended.
   save(true, progress);
   std::cout << fmt::format(
-      "{} on {} (seed {}): {} episodes, {} steps in {:.1f} s ({:.0f} steps/s); mean return of the "
-      "last {} episodes {}\nwrote {}/episodes.csv, {}/summary.json and {}\n",
+      "{} on {} (seed {}): {} episodes, {} steps in {:.1f} s ({:.0f} steps/s, kernels: {}); mean "
+      "return of the last {} episodes {}\nwrote {}/episodes.csv, {}/summary.json and {}\n",
       args.algo, args.env, args.seed, totals.episodes, totals.total_steps, totals.wall_seconds,
-      totals.steps_per_second(), kAverageWindow,
+      totals.steps_per_second(), kernels().name, kAverageWindow,
       outcome.mean_return_last20 ? fmt::format("{:.2f}", *outcome.mean_return_last20)
                                  : std::string("n/a"),
       args.out, args.out, checkpoint_path.string());

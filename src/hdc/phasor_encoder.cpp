@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "hdrl/error.hpp"
+#include "hdrl/hdc/kernels.hpp"
 #include "hdrl/hdc/matrix_io.hpp"
 
 namespace hdrl {
@@ -52,12 +53,10 @@ void PhasorEncoder::encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix&
   if (has_one_nonzero_at_most_per_row(states)) {
     scale_nonzero_rows(states, phases);
   } else {
-    phases.noalias() = states * theta_;
+    kernels().assign_product(writable_view_of(phases), view_of(states), view_of(theta_));
   }
-  phases.rowwise() += bias_;
   features.resize(rows, 2 * d);
-  features.leftCols(d) = phases.array().cos();
-  features.rightCols(d) = phases.array().sin();
+  kernels().phasor_features(view_of(phases), bias_.data(), writable_view_of(features));
 }
 
 bool PhasorEncoder::has_one_nonzero_at_most_per_row(const Eigen::Ref<const RowMatrix>& states) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "hdrl/error.hpp"
+#include "hdrl/hdc/kernels.hpp"
 #include "hdrl/hdc/matrix_io.hpp"
 
 namespace hdrl {
@@ -35,16 +36,21 @@ StackedEnsemble::StackedEnsemble(int members, int actions, int dim, ModelInit in
 }
 
 void StackedEnsemble::q_values(const RowMatrix& features, RowMatrix& out) const {
-  out.noalias() = features * weights_.transpose();
+  out.resize(features.rows(), weights_.rows());
+  kernels().assign_product_transposed(writable_view_of(out), view_of(features), view_of(weights_));
   out *= 1.0F / static_cast<float>(dim_);
 }
 
 void StackedEnsemble::member_q_values(int member,
                                       const Eigen::Ref<const Eigen::RowVectorXf>& feature,
                                       std::span<float> q) const {
-  for (int a = 0; a < actions_; ++a) {
-    q[static_cast<std::size_t>(a)] =
-        weights_.row(row(member, a)).dot(feature) / static_cast<float>(dim_);
+  // Sub-model i's m rows lie k rows apart (row()).
+  const ConstMatrixView member_rows{weights_.data() + row(member, 0) * weights_.cols(), actions_,
+                                    weights_.cols(), Eigen::Index{members_} * weights_.cols()};
+  const MatrixView out{q.data(), 1, actions_, actions_};
+  kernels().assign_product_transposed(out, view_of(feature), member_rows);
+  for (float& value : q.first(static_cast<std::size_t>(actions_))) {
+    value /= static_cast<float>(dim_);
   }
 }
 
@@ -90,10 +96,13 @@ void StackedEnsemble::update_rows(RowsView weights, ConstRowsView target, Eigen:
   // Every estimate uses the model as it stands before the update.
   online_q_.resize(batch_size, k);
   for_each_action_run([&](int action, Eigen::Index start, Eigen::Index length) {
-    online_q_.middleRows(start, length).noalias() =
-        batch.features.middleRows(start, length) * weights.middleRows(action * k, k).transpose();
+    kernels().assign_product_transposed(writable_view_of(online_q_.middleRows(start, length)),
+                                        view_of(batch.features.middleRows(start, length)),
+                                        view_of(weights.middleRows(action * k, k)));
   });
-  target_q_.noalias() = batch.next_features * target.transpose();
+  target_q_.resize(batch_size, target.rows());
+  kernels().assign_product_transposed(writable_view_of(target_q_), view_of(batch.next_features),
+                                      view_of(target));
 
   coefficients_.resize(k, batch_size);
   for (Eigen::Index b = 0; b < batch_size; ++b) {
@@ -109,8 +118,9 @@ void StackedEnsemble::update_rows(RowsView weights, ConstRowsView target, Eigen:
     }
   }
   for_each_action_run([&](int action, Eigen::Index start, Eigen::Index length) {
-    weights.middleRows(action * k, k).noalias() +=
-        coefficients_.middleCols(start, length) * batch.features.middleRows(start, length);
+    kernels().add_product(writable_view_of(weights.middleRows(action * k, k)),
+                          view_of(coefficients_.middleCols(start, length)),
+                          view_of(batch.features.middleRows(start, length)));
   });
 }
 

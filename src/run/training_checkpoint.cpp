@@ -1,8 +1,11 @@
 #include "hdrl/run/training_checkpoint.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Core>
 
 #include "hdrl/error.hpp"
+#include "hdrl/hdc/kernels.hpp"
 #include "hdrl/run/checkpoint_file.hpp"
 #include "hdrl/serialization.hpp"
 
@@ -99,7 +102,11 @@ void put_checkpoint_body(ByteWriter& body, const RunState& progress, const Agent
 
 }  // namespace
 
-std::string build_instruction_sets() { return Eigen::SimdInstructionSetsInUse(); }
+// The HDC kernels' path is chosen at run time, so that the same build may compute on another one.
+std::string build_instruction_sets() {
+  return fmt::format("kernels: {}; elsewhere {}", kernels().name,
+                     Eigen::SimdInstructionSetsInUse());
+}
 
 CheckpointContents training_checkpoint_contents(const nlohmann::json& run, bool finished,
                                                 const RunState& progress, const Agent& agent,

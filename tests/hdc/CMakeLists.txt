@@ -1,2 +1,3 @@
 hdrl_test(phasor_encoder_test phasor_encoder_test.cpp)
 hdrl_test(stacked_ensemble_test stacked_ensemble_test.cpp)
+hdrl_test(kernels_test kernels_test.cpp)

@@ -33,7 +33,8 @@ struct TrainingCheckpoint {
   std::string evaluation_environment{};  // the evaluation environment's, once it has one
 };
 
-// The instruction sets this build's kernels use, e.g. "AVX512, FMA, AVX2, AVX, SSE4.2, ...".
+// The HDC kernel path in use and the instruction sets of the rest of the build, e.g.
+// "kernels: avx512; elsewhere SSE, SSE2".
 std::string build_instruction_sets();
 
 // Writes `path` atomically (checkpoint_file.hpp). evaluation_env: the run's evaluation

@@ -1,0 +1,72 @@
+#pragma once
+
+// The HDC hot path (the encoder's cos/sin and the matrix products of acting and of the TD
+// update), built once for every instruction set a portable build can meet on x86-64 (SSE2,
+// AVX2+FMA, AVX-512) and chosen at run time: the widest that the CPU has, or the one that
+// HDRL_KERNELS names (sse2, avx2, avx512), which may only be narrower. A native build and an
+// aarch64 build have one path, the one they were compiled for ("native", "neon").
+//
+// The interface passes plain pointers, not Eigen types: every path is its own copy of Eigen,
+// compiled for its instruction set and kept apart from the others (src/hdc/CMakeLists.txt).
+// A path is deterministic; two paths agree to float rounding, not bit for bit.
+
+#include <cstddef>
+#include <span>
+#include <string_view>
+
+#include "hdrl/hdc/types.hpp"
+
+namespace hdrl {
+
+// A row-major float matrix whose rows are `stride` floats apart.
+struct MatrixView {
+  float* data;
+  std::ptrdiff_t rows;
+  std::ptrdiff_t cols;
+  std::ptrdiff_t stride;
+};
+struct ConstMatrixView {
+  const float* data;
+  std::ptrdiff_t rows;
+  std::ptrdiff_t cols;
+  std::ptrdiff_t stride;
+};
+
+// Views of Eigen matrices and blocks that are row-major with contiguous rows (the ones of
+// types.hpp), which the kernels read and write in place.
+template <typename Derived>
+ConstMatrixView view_of(const Eigen::DenseBase<Derived>& m) {
+  static_assert(Derived::IsRowMajor && (Derived::Flags & Eigen::DirectAccessBit) != 0);
+  const Derived& d = m.derived();
+  eigen_assert(d.innerStride() == 1);
+  return {d.data(), d.rows(), d.cols(), d.rows() == 1 ? d.cols() : d.outerStride()};
+}
+template <typename M>
+MatrixView writable_view_of(M&& m) {
+  const ConstMatrixView v = view_of(m);
+  return {m.data(), v.rows, v.cols, v.stride};
+}
+
+struct KernelPath {
+  std::string_view name;
+  // features (B x 2D) = [cos(phi) | sin(phi)], phi = phases + 1 bias: phases B x D, bias D long.
+  void (*phasor_features)(ConstMatrixView phases, const float* bias, MatrixView features);
+  // out = a b
+  void (*assign_product)(MatrixView out, ConstMatrixView a, ConstMatrixView b);
+  // out = a b^T
+  void (*assign_product_transposed)(MatrixView out, ConstMatrixView a, ConstMatrixView b);
+  // out += a b
+  void (*add_product)(MatrixView out, ConstMatrixView a, ConstMatrixView b);
+};
+
+// The path in use: chosen on the first call, from HDRL_KERNELS or the CPU. Throws hdrl::Error
+// when HDRL_KERNELS names a path that this build lacks or this CPU cannot run.
+const KernelPath& kernels();
+
+// The path that `requested` names (empty: the widest the CPU runs), by the same rules.
+const KernelPath& choose_kernels(std::string_view requested);
+
+// Every path of this build that this CPU runs, narrowest first.
+std::span<const KernelPath* const> supported_kernels();
+
+}  // namespace hdrl

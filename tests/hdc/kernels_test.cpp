@@ -1,0 +1,213 @@
+// Every kernel path this CPU runs (hdrl/hdc/kernels.hpp) against double-precision references and
+// against the baseline path, and each against itself: a path repeats its results bit for bit,
+// wherever its operands lie in memory.
+
+#include "hdrl/hdc/kernels.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "../support/error_of.hpp"
+#include "hdrl/rng.hpp"
+
+namespace hdrl {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A paper-sized minibatch: B = 2 x 32 rows, D = 2000, m * k = 20 model rows, n = 4 inputs. The
+// odd sizes leave every path a remainder after its last full vector.
+constexpr Eigen::Index kRows = 64;
+constexpr Eigen::Index kDim = 2003;
+constexpr Eigen::Index kModelRows = 21;
+constexpr Eigen::Index kInputs = 4;
+
+// cos and sin of phases as large as |Theta^T s + b| gets (obs_scale up to 10): every path's
+// error against the exact value, and so two paths' difference, stays under this.
+constexpr double kTrigTolerance = 2e-6;
+// Products of length L in float: a relative error of a few L * 2^-24 of sum |a_i b_i|.
+constexpr double kProductTolerance = 1e-5;
+
+RowMatrix random_matrix(Eigen::Index rows, Eigen::Index cols, double scale, std::uint64_t seed) {
+  Pcg64 rng(seed);
+  RowMatrix m(rows, cols);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    for (Eigen::Index c = 0; c < cols; ++c) m(r, c) = static_cast<float>(scale * rng.normal());
+  }
+  return m;
+}
+
+// The same values in a buffer that starts `shift` floats further on: a kernel's result must not
+// depend on where its operands are aligned.
+struct ShiftedCopy {
+  ShiftedCopy(const RowMatrix& m, int shift)
+      : storage(static_cast<std::size_t>(m.size() + shift)),
+        view{storage.data() + shift, m.rows(), m.cols(), m.cols()} {
+    std::memcpy(view.data, m.data(), sizeof(float) * static_cast<std::size_t>(m.size()));
+  }
+  ShiftedCopy(const ShiftedCopy&) = delete;  // view points into storage
+  ShiftedCopy(ShiftedCopy&&) = default;
+  std::vector<float> storage;
+  MatrixView view;
+  ConstMatrixView operand() const { return {view.data, view.rows, view.cols, view.stride}; }
+  bool same_bits_as(const ShiftedCopy& other) const {
+    return view.rows == other.view.rows && view.cols == other.view.cols &&
+           std::memcmp(view.data, other.view.data,
+                       sizeof(float) * static_cast<std::size_t>(view.rows * view.cols)) == 0;
+  }
+};
+
+double max_abs_difference(const RowMatrix& a, const RowMatrix& b) {
+  return (a.cast<double>() - b.cast<double>()).cwiseAbs().maxCoeff();
+}
+
+// |a b - reference| relative to (|a| |b|), the scale of each sum's rounding.
+double relative_product_error(const RowMatrix& product, const Eigen::MatrixXd& reference,
+                              const Eigen::MatrixXd& magnitude) {
+  return ((product.cast<double>() - reference).cwiseAbs().array() / magnitude.array()).maxCoeff();
+}
+
+class EveryKernelPath : public ::testing::TestWithParam<const KernelPath*> {
+ protected:
+  const KernelPath& path() const { return *GetParam(); }
+  static const KernelPath& baseline() { return *supported_kernels().front(); }
+
+  RowMatrix phasor_features(const KernelPath& kernels, const RowMatrix& phases) const {
+    RowMatrix features(phases.rows(), 2 * phases.cols());
+    kernels.phasor_features(view_of(phases), bias_.data(), writable_view_of(features));
+    return features;
+  }
+
+  const RowMatrix phases_ = random_matrix(kRows, kDim, 30.0, 1);
+  const Eigen::RowVectorXf bias_ = random_matrix(1, kDim, 3.0, 7);  // b of U[0, 2 pi) and more
+  const RowMatrix features_ = random_matrix(kRows, 2 * kDim, 1.0, 2);
+  const RowMatrix weights_ = random_matrix(kModelRows, 2 * kDim, 1.0, 3);
+  const RowMatrix states_ = random_matrix(kRows, kInputs, 1.0, 4);
+  const RowMatrix theta_ = random_matrix(kInputs, kDim, 1.0, 5);
+  const RowMatrix coefficients_ = random_matrix(kModelRows, kRows, 0.01, 6);
+};
+
+TEST_P(EveryKernelPath, EncodesPhasesPlusOffsetsAsTheirCosinesThenSines) {
+  const RowMatrix features = phasor_features(path(), phases_);
+  const RowMatrix offset = phases_.rowwise() + bias_;  // the same float sums as the kernel's
+  const Eigen::ArrayXXd phi = offset.cast<double>().array();
+  EXPECT_LE(max_abs_difference(features.leftCols(kDim), phi.cos().matrix().cast<float>()),
+            kTrigTolerance);
+  EXPECT_LE(max_abs_difference(features.rightCols(kDim), phi.sin().matrix().cast<float>()),
+            kTrigTolerance);
+}
+
+TEST_P(EveryKernelPath, AgreesWithTheBaselinePathOnTheFeatures) {
+  EXPECT_LE(
+      max_abs_difference(phasor_features(path(), phases_), phasor_features(baseline(), phases_)),
+      2 * kTrigTolerance);
+}
+
+TEST_P(EveryKernelPath, MultipliesAsADoublePrecisionProductDoes) {
+  RowMatrix phases(kRows, kDim);
+  path().assign_product(writable_view_of(phases), view_of(states_), view_of(theta_));
+  const Eigen::MatrixXd states = states_.cast<double>();
+  const Eigen::MatrixXd theta = theta_.cast<double>();
+  EXPECT_LE(relative_product_error(phases, states * theta, states.cwiseAbs() * theta.cwiseAbs()),
+            kProductTolerance);
+
+  RowMatrix q(kRows, kModelRows);
+  path().assign_product_transposed(writable_view_of(q), view_of(features_), view_of(weights_));
+  const Eigen::MatrixXd features = features_.cast<double>();
+  const Eigen::MatrixXd weights = weights_.cast<double>();
+  EXPECT_LE(relative_product_error(q, features * weights.transpose(),
+                                   features.cwiseAbs() * weights.cwiseAbs().transpose()),
+            kProductTolerance);
+}
+
+TEST_P(EveryKernelPath, AddsAProductIntoRowsOfALargerMatrixAndNothingElse) {
+  // The update adds into one action's k rows of the model: a block whose rows are strided.
+  RowMatrix model = weights_;
+  const Eigen::Index first = 3;
+  const Eigen::Index count = 7;
+  path().add_product(writable_view_of(model.middleRows(first, count)),
+                     view_of(coefficients_.topRows(count)), view_of(features_));
+  const Eigen::MatrixXd coefficients = coefficients_.topRows(count).cast<double>();
+  const Eigen::MatrixXd features = features_.cast<double>();
+  const Eigen::MatrixXd expected =
+      weights_.middleRows(first, count).cast<double>() + coefficients * features;
+  const Eigen::MatrixXd magnitude = weights_.middleRows(first, count).cast<double>().cwiseAbs() +
+                                    coefficients.cwiseAbs() * features.cwiseAbs();
+  EXPECT_LE(relative_product_error(model.middleRows(first, count), expected, magnitude),
+            kProductTolerance);
+  EXPECT_EQ(model.topRows(first), weights_.topRows(first));
+  EXPECT_EQ(model.bottomRows(kModelRows - first - count),
+            weights_.bottomRows(kModelRows - first - count));
+}
+
+TEST_P(EveryKernelPath, ActsOnOneStateWithOneSubModelsRowsAsTheBatchProductDoes) {
+  // Acting: one feature row against the m rows of one sub-model, k rows apart.
+  const Eigen::Index members = 7;
+  const Eigen::Index actions = kModelRows / members;
+  std::vector<float> q(static_cast<std::size_t>(actions));
+  const ConstMatrixView member_rows{weights_.data() + 2 * weights_.cols(), actions, weights_.cols(),
+                                    members * weights_.cols()};
+  path().assign_product_transposed({q.data(), 1, actions, actions}, view_of(features_.row(5)),
+                                   member_rows);
+  for (Eigen::Index a = 0; a < actions; ++a) {
+    const double exact =
+        features_.row(5).cast<double>().dot(weights_.row(a * members + 2).cast<double>());
+    const double magnitude = features_.row(5).cast<double>().cwiseAbs().dot(
+        weights_.row(a * members + 2).cast<double>().cwiseAbs());
+    EXPECT_LE(std::abs(q[static_cast<std::size_t>(a)] - exact) / magnitude, kProductTolerance);
+  }
+}
+
+TEST_P(EveryKernelPath, RepeatsItsResultsBitForBitWhereverTheOperandsLie) {
+  auto run_all = [&](int shift) {
+    const ShiftedCopy phases(phases_, shift);
+    const ShiftedCopy features(features_, shift);
+    const ShiftedCopy weights(weights_, shift);
+    std::vector<ShiftedCopy> out;
+    out.reserve(4);
+    out.emplace_back(RowMatrix(kRows, 2 * kDim), shift);
+    path().phasor_features(phases.operand(), bias_.data(), out.back().view);
+    out.emplace_back(RowMatrix(kRows, kModelRows), shift);
+    path().assign_product_transposed(out.back().view, features.operand(), weights.operand());
+    out.emplace_back(RowMatrix(1, kModelRows), shift);
+    path().assign_product_transposed(out.back().view, {features.view.data, 1, 2 * kDim, 2 * kDim},
+                                     weights.operand());
+    out.emplace_back(weights_, shift);
+    const ShiftedCopy coefficients(coefficients_, shift);
+    path().add_product(out.back().view, coefficients.operand(), features.operand());
+    return out;
+  };
+  const auto first = run_all(0);
+  for (int shift : {0, 1, 3, 8}) {
+    const auto again = run_all(shift);
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      EXPECT_TRUE(first[i].same_bits_as(again[i])) << "result " << i << ", shift " << shift;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SupportedByThisCpu, EveryKernelPath,
+                         ::testing::ValuesIn(supported_kernels().begin(),
+                                             supported_kernels().end()),
+                         [](const auto& param_info) {
+                           return std::string(param_info.param->name);
+                         });
+
+TEST(KernelChoice, TakesTheWidestPathTheCpuRunsUnlessTold) {
+  EXPECT_EQ(&choose_kernels(""), supported_kernels().back());
+  for (const KernelPath* path : supported_kernels()) EXPECT_EQ(&choose_kernels(path->name), path);
+}
+
+TEST(KernelChoice, NamesThePathsOfTheBuildForAnUnknownName) {
+  const std::string message = testing::error_of([] { choose_kernels("avx1024"); });
+  EXPECT_THAT(message, HasSubstr("HDRL_KERNELS=avx1024 names no kernel path of this build"));
+  EXPECT_THAT(message, HasSubstr(std::string(supported_kernels().front()->name)));
+}
+
+}  // namespace
+}  // namespace hdrl
