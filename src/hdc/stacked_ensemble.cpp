@@ -41,16 +41,14 @@ void StackedEnsemble::q_values(const RowMatrix& features, RowMatrix& out) const 
   out *= 1.0F / static_cast<float>(dim_);
 }
 
+// Acting's m dot products stay in the library's own code: too little work to pay for the
+// dispatch, and a matrix-vector kernel would sum in another order than a dot product does.
 void StackedEnsemble::member_q_values(int member,
                                       const Eigen::Ref<const Eigen::RowVectorXf>& feature,
                                       std::span<float> q) const {
-  // Sub-model i's m rows lie k rows apart (row()).
-  const ConstMatrixView member_rows{weights_.data() + row(member, 0) * weights_.cols(), actions_,
-                                    weights_.cols(), Eigen::Index{members_} * weights_.cols()};
-  const MatrixView out{q.data(), 1, actions_, actions_};
-  kernels().assign_product_transposed(out, view_of(feature), member_rows);
-  for (float& value : q.first(static_cast<std::size_t>(actions_))) {
-    value /= static_cast<float>(dim_);
+  for (int a = 0; a < actions_; ++a) {
+    q[static_cast<std::size_t>(a)] =
+        weights_.row(row(member, a)).dot(feature) / static_cast<float>(dim_);
   }
 }
 
