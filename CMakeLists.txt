@@ -59,13 +59,16 @@ target_compile_options(hdrl_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual
   -Wold-style-cast -Wimplicit-fallthrough)
 
+# GCC 12's own AVX-512 intrinsics header declares self-initialised placeholders (GCC bug
+# 105593, fixed in 13), reported as (maybe-)uninitialized wherever Eigen's packet code is
+# inlined into ours: code built for AVX-512 turns both off, the rest keeps them. Clang has the
+# first warning but not the second, and neither false alarm.
+set(hdrl_avx512_header_warnings_off
+    "$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized;-Wno-maybe-uninitialized>")
+
 add_library(hdrl_arch INTERFACE)
 if(HDRL_NATIVE)
-  # GCC 12's own AVX-512 intrinsics header declares self-initialised placeholders (GCC bug
-  # 105593, fixed in 13), reported as (maybe-)uninitialized wherever Eigen's packet code is
-  # inlined into ours; the portable build keeps both warnings for our code.
-  target_compile_options(hdrl_arch INTERFACE -march=native -Wno-uninitialized
-                                             -Wno-maybe-uninitialized)
+  target_compile_options(hdrl_arch INTERFACE -march=native ${hdrl_avx512_header_warnings_off})
 endif()
 # Both for building our code only: a library of ours, installed, passes neither to its users.
 set(hdrl_own_code $<BUILD_INTERFACE:hdrl_warnings> $<BUILD_INTERFACE:hdrl_arch>)

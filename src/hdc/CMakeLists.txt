@@ -23,7 +23,8 @@ target_compile_definitions(hdrl_hdc PRIVATE HDRL_BASELINE_KERNEL_PATH=${hdrl_bas
 # symbol but its KernelPath is made local: no instance of it can stand in for another's. GCC
 # would mark the statics of inline functions "unique" instead, which stay global.
 set(hdrl_kernel_flags_avx2 -mavx2 -mfma)
-set(hdrl_kernel_flags_avx512 -mavx2 -mfma -mavx512f -mavx512dq -mavx512bw -mavx512vl)
+set(hdrl_kernel_flags_avx512 -mavx2 -mfma -mavx512f -mavx512dq -mavx512bw -mavx512vl
+    ${hdrl_avx512_header_warnings_off})
 foreach(path ${hdrl_wider_kernels})
   add_library(hdrl_kernels_${path} OBJECT kernels_isa.cpp)
   target_link_libraries(hdrl_kernels_${path} PRIVATE Eigen3::Eigen hdrl_warnings)
@@ -32,9 +33,7 @@ foreach(path ${hdrl_wider_kernels})
   set_target_properties(hdrl_kernels_${path} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_definitions(hdrl_kernels_${path} PRIVATE HDRL_KERNEL_PATH=${path}
                              HDRL_BASELINE_KERNEL_PATH=${hdrl_baseline_kernels})
-  # GCC 12's AVX-512 headers trip these two inside Eigen's packet code (see hdrl_arch).
   target_compile_options(hdrl_kernels_${path} PRIVATE ${hdrl_kernel_flags_${path}}
-                         -Wno-uninitialized -Wno-maybe-uninitialized
                          $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
   set(isolated ${CMAKE_CURRENT_BINARY_DIR}/kernels_${path}.o)
   add_custom_command(OUTPUT ${isolated}
