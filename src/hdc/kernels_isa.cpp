@@ -25,20 +25,14 @@ ConstRows map(ConstMatrixView m) {
 // Eigen would compute a row's first and last few entries with the scalar std::cos and the rest
 // with its packets, which round differently, and where the packets begin would depend on the
 // row's address. Through blocks of fixed size every entry takes the packet code, so that each
-// feature depends on its phase alone; a row's last, partial block is padded.
+// feature depends on its phase alone (a fixed-size block is stored whole, without peeling for
+// alignment); a row's last, partial block is padded.
 constexpr Eigen::Index kBlock = 16;
 using PhaseBlock = Eigen::Array<float, kBlock, 1>;
 
-// The first `count` cosines and sines of one block of phases.
-void put_block_features(const PhaseBlock& phi, Eigen::Index count, float* cos_phi, float* sin_phi) {
-  const PhaseBlock cosines = phi.cos();
-  const PhaseBlock sines = phi.sin();
-  std::copy_n(cosines.data(), count, cos_phi);
-  std::copy_n(sines.data(), count, sin_phi);
-}
-
 void phasor_features(ConstMatrixView phases, const float* bias, MatrixView features) {
   using Phases = Eigen::Map<const PhaseBlock>;
+  using Features = Eigen::Map<PhaseBlock>;
   const Eigen::Index dim = phases.cols;
   const Eigen::Index full_blocks_end = dim - dim % kBlock;
   for (Eigen::Index r = 0; r < phases.rows; ++r) {
@@ -46,15 +40,19 @@ void phasor_features(ConstMatrixView phases, const float* bias, MatrixView featu
     float* cos_phi = features.data + r * features.stride;
     float* sin_phi = cos_phi + dim;
     for (Eigen::Index start = 0; start < full_blocks_end; start += kBlock) {
-      put_block_features(Phases(row + start) + Phases(bias + start), kBlock, cos_phi + start,
-                         sin_phi + start);
+      const PhaseBlock phi = Phases(row + start) + Phases(bias + start);
+      Features(cos_phi + start) = phi.cos();
+      Features(sin_phi + start) = phi.sin();
     }
     if (full_blocks_end == dim) continue;
     const Eigen::Index rest = dim - full_blocks_end;
     PhaseBlock phi = PhaseBlock::Zero();
     phi.head(rest) = Eigen::Map<const Eigen::ArrayXf>(row + full_blocks_end, rest) +
                      Eigen::Map<const Eigen::ArrayXf>(bias + full_blocks_end, rest);
-    put_block_features(phi, rest, cos_phi + full_blocks_end, sin_phi + full_blocks_end);
+    const PhaseBlock cosines = phi.cos();
+    const PhaseBlock sines = phi.sin();
+    std::copy_n(cosines.data(), rest, cos_phi + full_blocks_end);
+    std::copy_n(sines.data(), rest, sin_phi + full_blocks_end);
   }
 }
 
