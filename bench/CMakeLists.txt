@@ -25,3 +25,9 @@ set_target_properties(training_step_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${
 if(HDRL_WITH_TORCH)
   add_dependencies(training_step_bench hdrl_dqn_plugin)
 endif()
+
+# roofline_bench: an HDC training step against the bound that this machine's measured speeds on
+# its parts (products, sin/cos, memory) set.
+add_executable(roofline_bench roofline_bench.cpp)
+target_link_libraries(roofline_bench PRIVATE hdrl::hdrl benchmark::benchmark fmt::fmt hdrl_warnings
+  hdrl_arch)

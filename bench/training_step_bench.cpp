@@ -10,7 +10,6 @@
 #include <string>
 
 #include "hdrl/agents/algorithms.hpp"
-#include "hdrl/agents/algorithms.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/run/task_defaults.hpp"
 
