@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Training throughput of hdrl against the Python/PyTorch anchor (pyref) on the same workload.
 
-Both run CartPole-v1 with D = 2000, k = 10 (QHD: D = 6000, k = 1), B = 32, one update per
-environment step, one thread, the anchor's settings (raw observations, prior_scale 5), for
---steps steps. The programs run interleaved, in a rotating order, --reps times, so that the
+Both run CartPole-v1 with D = 2000, k = 10 (QHD: D = 6000, k = 1), B = 32 (or --batch), one
+update per environment step, one thread, the anchor's settings (raw observations, prior_scale 5),
+for --steps steps. B = 1 is the online setting of a small device, where the anchor's time is
+mostly its per-call overhead. The programs run interleaved, in a rotating order, --reps times, so that the
 drifts of a shared machine fall on all of them alike; medians and their ratios are printed as
 a markdown table.
 
@@ -12,7 +13,7 @@ for safety; the anchor runs without both, so that it gets the machine's best ker
 unless --keep-openblas-env is given.
 
 Usage: python3 scripts/bench_vs_pyref.py --pyref PATH/TO/pyref.py [--hdrl build/native/bin/hdrl]...
-           [--algos bqhd,qhd] [--steps 5000] [--reps 5] [--python /usr/bin/python3]
+           [--algos bqhd,qhd] [--batch 32] [--steps 5000] [--reps 5] [--python /usr/bin/python3]
 """
 import argparse
 import datetime
@@ -42,16 +43,18 @@ def pyref_env(keep_openblas_env):
     return env
 
 
-def run_pyref(python, pyref, algo, steps, seed, env):
-    cmd = [python, pyref, "--algo", algo, "--steps", str(steps), "--seed", str(seed), "--threads", "1"]
+def run_pyref(python, pyref, algo, batch, steps, seed, env):
+    cmd = [python, pyref, "--algo", algo, "--batch", str(batch), "--steps", str(steps), "--seed",
+           str(seed), "--threads", "1"]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True, env=env).stdout
     return json.loads(out.strip().splitlines()[-1])["steps_per_second"]
 
 
-def run_hdrl(hdrl, algo, steps, seed, scratch):
+def run_hdrl(hdrl, algo, batch, steps, seed, scratch):
     out_dir = Path(scratch) / f"{Path(hdrl).parent.parent.name}-{algo}-{seed}"
     cmd = [hdrl, "train", "--algo", algo, "--env", "CartPole-v1", "--steps", str(steps),
-           "--seed", str(seed), "--out", str(out_dir), "--overwrite"] + ANCHOR_SETTINGS
+           "--seed", str(seed), "--out", str(out_dir), "--overwrite", "--set",
+           f"batch_size={batch}"] + ANCHOR_SETTINGS
     subprocess.run(cmd, capture_output=True, text=True, check=True)
     return json.loads((out_dir / "summary.json").read_text())["steps_per_second"]
 
@@ -62,6 +65,7 @@ def main():
     p.add_argument("--hdrl", action="append", help="hdrl binaries to compare (repeatable)")
     p.add_argument("--python", default="/usr/bin/python3")
     p.add_argument("--algos", default="bqhd,qhd")
+    p.add_argument("--batch", type=int, default=32, help="minibatch size B of both programs")
     p.add_argument("--steps", type=int, default=5000)
     p.add_argument("--reps", type=int, default=5)
     p.add_argument("--keep-openblas-env", action="store_true",
@@ -81,11 +85,12 @@ def main():
             for algo in a.algos.split(","):
                 order = programs[rep % len(programs):] + programs[:rep % len(programs)]
                 for name, binary in order:
-                    sps = (run_pyref(a.python, a.pyref, algo, a.steps, rep, env) if binary is None
-                           else run_hdrl(binary, algo, a.steps, rep, scratch))
+                    sps = (run_pyref(a.python, a.pyref, algo, a.batch, a.steps, rep, env)
+                           if binary is None
+                           else run_hdrl(binary, algo, a.batch, a.steps, rep, scratch))
                     results[(name, algo)].append(sps)
                     print(f"rep {rep} {algo} {name}: {sps:.0f} steps/s", file=sys.stderr, flush=True)
-    print(f"\nTraining steps/s, CartPole-v1, {a.steps} steps, {a.reps} interleaved repetitions "
+    print(f"\nTraining steps/s, CartPole-v1, B = {a.batch}, {a.steps} steps, {a.reps} interleaved repetitions "
           f"(seeds 0-{a.reps - 1}), one thread, {datetime.date.today().isoformat()}; the anchor's "
           f"OpenBLAS kernel: {kernel}.\n")
     print("| algo | program | median steps/s | min | max | median / pyref median |")
