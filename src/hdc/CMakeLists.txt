@@ -25,6 +25,11 @@ target_compile_definitions(hdrl_hdc PRIVATE HDRL_BASELINE_KERNEL_PATH=${hdrl_bas
 set(hdrl_kernel_flags_avx2 -mavx2 -mfma)
 set(hdrl_kernel_flags_avx512 -mavx2 -mfma -mavx512f -mavx512dq -mavx512bw -mavx512vl
     ${hdrl_avx512_header_warnings_off})
+# GNU ld does the partial link whichever linker links the programs: lld lacks
+# --force-group-allocation.
+if(hdrl_wider_kernels)
+  find_program(HDRL_GNU_LD NAMES ld.bfd REQUIRED)
+endif()
 foreach(path ${hdrl_wider_kernels})
   add_library(hdrl_kernels_${path} OBJECT kernels_isa.cpp)
   target_link_libraries(hdrl_kernels_${path} PRIVATE Eigen3::Eigen hdrl_warnings)
@@ -37,7 +42,7 @@ foreach(path ${hdrl_wider_kernels})
                          $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
   set(isolated ${CMAKE_CURRENT_BINARY_DIR}/kernels_${path}.o)
   add_custom_command(OUTPUT ${isolated}
-    COMMAND ${CMAKE_LINKER} -r --force-group-allocation -o ${isolated}
+    COMMAND ${HDRL_GNU_LD} -r --force-group-allocation -o ${isolated}
             $<TARGET_OBJECTS:hdrl_kernels_${path}>
     COMMAND ${CMAKE_OBJCOPY} --keep-global-symbol=hdrl_kernels_${path} ${isolated}
     DEPENDS hdrl_kernels_${path} $<TARGET_OBJECTS:hdrl_kernels_${path}>
