@@ -7,7 +7,10 @@
 // of its arithmetic and its memory traffic. The benchmark then times the whole step as
 // `hdrl train` runs it; its counter of_bound is the bound over the measured time.
 //
-//   roofline_bench [--shape=ALGO,D,k,m,n,B ...] [Google Benchmark flags]
+//   roofline_bench [--shape=ALGO,D,k,m,n,B[,R] ...] [Google Benchmark flags]
+//
+// R, where given, is the replay buffer's capacity, filled before the step is timed (otherwise
+// the buffer holds the first B transitions); scripts/cost_curves.py sweeps every size.
 //
 // Without --shape: BQHD at the paper's sizes (W32: D 2000, k 10, B 32), QHD (D 6000, k 1) and
 // BQHD in the online setting of a small device (B 1). What the bound leaves out (sampling the
@@ -34,15 +37,18 @@ namespace {
 struct StepShape {
   std::string algo;
   int dim, members, actions, observation_size, batch;
+  int replay = 0;  // > 0: the replay buffer's capacity, filled before the step is timed
 };
 
 StepShape parse_step_shape(const std::string& text) {
   StepShape s;
   char algo[16] = {};
-  if (std::sscanf(text.c_str(), "%15[a-z],%d,%d,%d,%d,%d", algo, &s.dim, &s.members, &s.actions,
-                  &s.observation_size, &s.batch) != 6 ||
-      s.dim < 1 || s.members < 1 || s.actions < 1 || s.observation_size < 1 || s.batch < 1) {
-    fmt::print(stderr, "--shape wants ALGO,D,k,m,n,B with positive sizes, got '{}'\n", text);
+  const int fields = std::sscanf(text.c_str(), "%15[a-z],%d,%d,%d,%d,%d,%d", algo, &s.dim,
+                                 &s.members, &s.actions, &s.observation_size, &s.batch, &s.replay);
+  if (fields < 6 || s.dim < 1 || s.members < 1 || s.actions < 1 || s.observation_size < 1 ||
+      s.batch < 1 || (fields == 7 && s.replay < s.batch)) {
+    fmt::print(stderr,
+               "--shape wants ALGO,D,k,m,n,B[,R] with positive sizes and R >= B, got '{}'\n", text);
     std::exit(2);
   }
   s.algo = algo;
@@ -192,6 +198,12 @@ void BM_StepAgainstItsBound(benchmark::State& state, const StepShape& s, double 
   config.batch_size = s.batch;
   config.train_every = 1;
   config.gradient_steps = 1;
+  const int stored_before = s.replay > 0 ? s.replay : s.batch;
+  if (s.replay > 0) {
+    // A full buffer of R transitions, stored without training, that the timed steps keep full.
+    config.replay_capacity = s.replay;
+    config.learning_starts = s.replay;
+  }
   HdcAgent agent(config, s.observation_size, s.actions, 0);
   const RowMatrix states = random_matrix(256, s.observation_size);
   auto state_at = [&](int t) {
@@ -199,7 +211,7 @@ void BM_StepAgainstItsBound(benchmark::State& state, const StepShape& s, double 
                                   static_cast<std::size_t>(s.observation_size));
   };
   agent.on_episode_start();
-  for (int t = 0; t < s.batch; ++t)
+  for (int t = 0; t < stored_before; ++t)
     agent.observe({state_at(t), t % s.actions, 1.0, state_at(t + 1), false, false});
   int t = 0;
   const auto start = std::chrono::steady_clock::now();
@@ -238,8 +250,9 @@ int main(int argc, char** argv) {
   for (const hdrl::StepShape& s : shapes) {
     const double bound = hdrl::print_roofline(s, hdrl::parts_of_a_step(s));
     benchmark::RegisterBenchmark(
-        fmt::format("BM_StepAgainstItsBound/{}/D:{}/k:{}/m:{}/n:{}/B:{}", s.algo, s.dim, s.members,
-                    s.actions, s.observation_size, s.batch)
+        fmt::format("BM_StepAgainstItsBound/{}/D:{}/k:{}/m:{}/n:{}/B:{}{}", s.algo, s.dim,
+                    s.members, s.actions, s.observation_size, s.batch,
+                    s.replay > 0 ? fmt::format("/R:{}", s.replay) : "")
             .c_str(),
         hdrl::BM_StepAgainstItsBound, s, bound)
         ->Unit(benchmark::kMicrosecond);
