@@ -1,10 +1,10 @@
 #pragma once
 
 // The HDC hot path (the encoder's product and cos/sin, the Q-values of a minibatch and the
-// matrix products of the TD update), built once for every instruction set a portable build can meet on x86-64 (SSE2,
-// AVX2+FMA, AVX-512) and chosen at run time: the widest that the CPU has, or the one that
-// HDRL_KERNELS names (sse2, avx2, avx512), which may only be narrower. A native build and an
-// aarch64 build have one path, the one they were compiled for ("native", "neon").
+// matrix products of the TD update), built once for every instruction set a portable build can
+// meet on x86-64 (SSE2, AVX2+FMA, AVX-512) and chosen at run time: the widest that the CPU has,
+// or the one that HDRL_KERNELS names (sse2, avx2, avx512), which may only be narrower. A native
+// build and an aarch64 build have one path, the one they were compiled for ("native", "neon").
 //
 // The interface passes plain pointers, not Eigen types: every path is its own copy of Eigen,
 // compiled for its instruction set and kept apart from the others (src/hdc/CMakeLists.txt).
