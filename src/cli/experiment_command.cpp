@@ -45,6 +45,7 @@ struct ExperimentArgs {
   std::optional<int> jobs;
   std::vector<std::string> algos;
   std::vector<std::string> envs;
+  std::vector<std::string> variants;
   std::string out;
   std::string experiments = (data_directory() / "experiments").string();
   bool plot = true;
@@ -225,7 +226,7 @@ void run(const ExperimentArgs& args) {
     throw Error(fmt::format("--first-seed must be 0 or more, got {}", args.first_seed));
   }
   spec.first_seed = args.first_seed;
-  keep_only(spec, args.algos, args.envs);
+  keep_only(spec, args.algos, args.envs, args.variants);
   refuse_missing_dqn_agents(spec);
   const int jobs = args.jobs.value_or(
       spec.jobs.value_or(std::max(1, static_cast<int>(std::thread::hardware_concurrency()))));
@@ -294,6 +295,8 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--algos", args->algos, "Only these of its algorithms (comma-separated)")
       ->delimiter(',');
   cmd->add_option("--envs", args->envs, "Only these of its environments (comma-separated)")
+      ->delimiter(',');
+  cmd->add_option("--variants", args->variants, "Only these of its variants (comma-separated)")
       ->delimiter(',');
   cmd->add_option("--out", args->out,
                   "Output directory (default: results/NAME, quick: results/NAME-quick; with "

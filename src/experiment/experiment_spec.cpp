@@ -19,16 +19,15 @@ namespace fs = std::filesystem;
 
 // The plots scripts/plot_experiment.py knows how to draw.
 const std::vector<std::string_view> kPlotKinds{
-    "return_vs_episode", "return_vs_time",   "final_return", "final_vs_value",
-    "step_time",         "solved_vs_length", "chain_cost",   "solve_vs_size",
-    "frontier"};
+    "return_vs_episode", "return_vs_time", "final_return",  "final_vs_value", "step_time",
+    "solved_vs_length",  "chain_cost",     "solve_vs_size", "frontier"};
 
 // Names become directory names: keep them to one path component of plain characters.
 bool is_plain_name(std::string_view name) {
   return !name.empty() && name != "." && name != ".." &&
          std::all_of(name.begin(), name.end(), [](char c) {
-           return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
-                  c == '.' || c == '=';
+           return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ||
+                  c == '=';
          });
 }
 
@@ -119,7 +118,8 @@ void read_size(const TableReader& reader, ExperimentSpec& spec) {
 // Variant::config's "{task}" for `env`: Chain-20's file is Chain's.
 std::string task_of(const std::string& env) {
   const std::string registered = registered_name(env);
-  return registered == env ? env : registered.substr(0, registered.size() - std::string("-N").size());
+  return registered == env ? env
+                           : registered.substr(0, registered.size() - std::string("-N").size());
 }
 
 fs::path config_file_for(const fs::path& pattern, const std::string& env) {
@@ -170,8 +170,8 @@ void check(const ExperimentSpec& spec, const std::string& file) {
     if (!names.insert(variant.name).second) fail(fmt::format("variant '{}' twice", variant.name));
     for (const auto& algo : variant.algos) {
       if (std::find(spec.algos.begin(), spec.algos.end(), algo) == spec.algos.end()) {
-        fail(fmt::format("variant '{}' names algorithm '{}', which is not in 'algos'",
-                         variant.name, algo));
+        fail(fmt::format("variant '{}' names algorithm '{}', which is not in 'algos'", variant.name,
+                         algo));
       }
     }
   }
@@ -209,8 +209,8 @@ fs::path Trial::directory() const {
 }
 
 std::vector<std::string> Trial::train_arguments() const {
-  std::vector<std::string> args{"train", "--algo", algo, "--env", env, "--seed",
-                                std::to_string(seed)};
+  std::vector<std::string> args{
+      "train", "--algo", algo, "--env", env, "--seed", std::to_string(seed)};
   if (episodes) args.insert(args.end(), {"--episodes", std::to_string(*episodes)});
   if (steps) args.insert(args.end(), {"--steps", std::to_string(*steps)});
   for (const auto& assignment : sets) args.insert(args.end(), {"--set", assignment});
@@ -270,12 +270,12 @@ ExperimentSpec load_experiment(const fs::path& directory, const std::string& nam
   try {
     table = toml::parse_file(path.string());
   } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("{}:{}: malformed TOML: {}", path.string(),
-                            e.source().begin.line, e.description()));
+    throw Error(fmt::format("{}:{}: malformed TOML: {}", path.string(), e.source().begin.line,
+                            e.description()));
   }
   const TableReader reader(table, path.string());
-  reader.allow_only({"description", "set", "algos", "envs", "episodes", "steps", "seeds",
-                     "jobs", "solve", "evaluation", "variants", "baseline", "variable", "plots", "quick"});
+  reader.allow_only({"description", "set", "algos", "envs", "episodes", "steps", "seeds", "jobs",
+                     "solve", "evaluation", "variants", "baseline", "variable", "plots", "quick"});
   ExperimentSpec spec;
   spec.name = name;
   spec.description = reader.text("description").value_or("");
@@ -298,7 +298,8 @@ ExperimentSpec load_experiment(const fs::path& directory, const std::string& nam
     if (!every || !episodes) {
       evaluation_reader.fail(nullptr, "'evaluation' needs 'every' (steps) and 'episodes'");
     }
-    spec.evaluation = EvaluationPlan{.every_steps = *every, .episodes = static_cast<int>(*episodes)};
+    spec.evaluation =
+        EvaluationPlan{.every_steps = *every, .episodes = static_cast<int>(*episodes)};
   }
   if (const toml::array* variants = reader.tables("variants")) {
     for (const auto& node : *variants) {
@@ -327,8 +328,8 @@ std::vector<std::string> subset(const std::vector<std::string>& all,
   if (wanted.empty()) return all;
   for (const auto& name : wanted) {
     if (std::find(all.begin(), all.end(), name) == all.end()) {
-      throw Error(fmt::format("experiment '{}' has no {} '{}' (it has: {})", experiment, what,
-                              name, fmt::join(all, ", ")));
+      throw Error(fmt::format("experiment '{}' has no {} '{}' (it has: {})", experiment, what, name,
+                              fmt::join(all, ", ")));
     }
   }
   std::vector<std::string> kept;
@@ -341,9 +342,15 @@ std::vector<std::string> subset(const std::vector<std::string>& all,
 }  // namespace
 
 void keep_only(ExperimentSpec& spec, const std::vector<std::string>& algos,
-               const std::vector<std::string>& envs) {
+               const std::vector<std::string>& envs, const std::vector<std::string>& variants) {
   spec.algos = subset(spec.algos, algos, "algorithm", spec.name);
   spec.envs = subset(spec.envs, envs, "environment", spec.name);
+  std::vector<std::string> variant_names;
+  for (const Variant& variant : spec.variants) variant_names.push_back(variant.name);
+  const std::vector<std::string> kept = subset(variant_names, variants, "variant", spec.name);
+  std::erase_if(spec.variants, [&](const Variant& variant) {
+    return std::find(kept.begin(), kept.end(), variant.name) == kept.end();
+  });
 }
 
 std::vector<std::string> experiment_names(const fs::path& directory) {

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <set>
 
-#include "../support/scratch_directory.hpp"
 #include "../support/error_of.hpp"
+#include "../support/scratch_directory.hpp"
 #include "hdrl/agents/algorithms.hpp"
 #include "hdrl/config.hpp"
 #include "hdrl/error.hpp"
@@ -79,8 +79,8 @@ TEST(Trial, PassesItsVariantsOverridesToTrain) {
   trial.sets = {"dim=1000"};
   trial.episodes = 200;
   EXPECT_EQ(trial.train_arguments(),
-            (std::vector<std::string>{"train", "--algo", "bqhd", "--env", "CartPole-long",
-                                      "--seed", "1", "--episodes", "200", "--set", "dim=1000"}));
+            (std::vector<std::string>{"train", "--algo", "bqhd", "--env", "CartPole-long", "--seed",
+                                      "1", "--episodes", "200", "--set", "dim=1000"}));
 }
 
 TEST(Trials, RunTheSeedsFromTheFirstSeedOn) {
@@ -167,6 +167,17 @@ TEST(KeepOnly, AnEmptyListKeepsEverything) {
   EXPECT_EQ(spec.envs, (std::vector<std::string>{"Chain-100"}));
 }
 
+TEST(KeepOnly, KeepsTheNamedVariantsAlone) {
+  ExperimentSpec spec = load_experiment(kExperiments, "table2", false);
+  keep_only(spec, {}, {}, {"zoo"});
+  ASSERT_EQ(spec.variants.size(), 1U);
+  EXPECT_EQ(spec.variants.front().name, "zoo");
+  const std::vector<Trial> trials = spec.trials();
+  EXPECT_EQ(trials.size(), 2U * 3U * 5U);  // zoo's DDQN and BDQN on table2's three tasks
+  EXPECT_TRUE(std::all_of(trials.begin(), trials.end(),
+                          [](const Trial& trial) { return trial.variant == "zoo"; }));
+}
+
 TEST(KeepOnly, RejectsANameTheExperimentDoesNotHave) {
   ExperimentSpec spec = load_experiment(kExperiments, "fig8a", false);
   EXPECT_THAT([&] { keep_only(spec, {"ddqn"}, {}); },
@@ -174,6 +185,8 @@ TEST(KeepOnly, RejectsANameTheExperimentDoesNotHave) {
                   HasSubstr("experiment 'fig8a' has no algorithm 'ddqn' (it has: bqhd)")));
   EXPECT_THAT([&] { keep_only(spec, {}, {"Chain-10"}); },
               ::testing::ThrowsMessage<Error>(HasSubstr("has no environment 'Chain-10'")));
+  EXPECT_THAT([&] { keep_only(spec, {}, {}, {"zoo"}); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("has no variant 'zoo'")));
 }
 
 class BadExperimentFile : public testing::ScratchDirectoryTest {
@@ -214,9 +227,9 @@ TEST_F(BadExperimentFile, RejectsANonPositiveSize) {
 }
 
 TEST_F(BadExperimentFile, RejectsAVariantWhoseOverrideIsOutOfRange) {
-  EXPECT_THAT(error_of(std::string(kValid) +
-                       "[[variants]]\nname = \"p=2\"\nset = [\"mask_prob=2\"]\n"),
-              ::testing::AllOf(HasSubstr("variant 'p=2'"), HasSubstr("mask_prob")));
+  EXPECT_THAT(
+      error_of(std::string(kValid) + "[[variants]]\nname = \"p=2\"\nset = [\"mask_prob=2\"]\n"),
+      ::testing::AllOf(HasSubstr("variant 'p=2'"), HasSubstr("mask_prob")));
 }
 
 TEST_F(BadExperimentFile, RejectsAnExperimentWideOverrideOfAnUnknownKey) {
@@ -251,8 +264,8 @@ TEST_F(BadExperimentFile, ListsTheKnownExperimentsForAnUnknownName) {
     load_experiment(dir_, "unknown", false);
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), ::testing::AllOf(HasSubstr("no experiment 'unknown'"),
-                                           HasSubstr("known")));
+    EXPECT_THAT(e.what(),
+                ::testing::AllOf(HasSubstr("no experiment 'unknown'"), HasSubstr("known")));
   }
 }
 

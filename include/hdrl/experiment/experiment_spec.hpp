@@ -25,7 +25,7 @@ struct Variant {
   std::optional<std::filesystem::path> config{};
   std::vector<std::string> sets{};
   std::vector<std::string> algos{};  // empty: every algorithm of the experiment
-  std::optional<double> value{};   // the swept quantity's value, for plots against it
+  std::optional<double> value{};     // the swept quantity's value, for plots against it
 };
 
 struct Trial {
@@ -73,11 +73,12 @@ struct ExperimentSpec {
 // hdrl::Error naming the file, line and key for anything malformed, unknown or out of range.
 ExperimentSpec load_experiment(const std::filesystem::path& directory, const std::string& name,
                                bool quick);
-// Keeps only the named algorithms and environments (an empty list keeps them all), in the
-// spec's order: part of an experiment, e.g. without its most expensive baselines. Throws
-// hdrl::Error for a name the experiment does not have.
+// Keeps only the named algorithms, environments and variants (an empty list keeps them all), in
+// the spec's order: part of an experiment, e.g. without its most expensive baselines, or one
+// variant added to results aggregated before it. Throws hdrl::Error for a name the experiment
+// does not have.
 void keep_only(ExperimentSpec& spec, const std::vector<std::string>& algos,
-               const std::vector<std::string>& envs);
+               const std::vector<std::string>& envs, const std::vector<std::string>& variants = {});
 // The names of DIRECTORY/*.toml, sorted.
 std::vector<std::string> experiment_names(const std::filesystem::path& directory);
 
