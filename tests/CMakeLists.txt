@@ -1,15 +1,31 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# hdrl_test(NAME sources...): one GoogleTest executable, its tests registered with CTest.
-# Tests read their data from the repository alone (tests/data) and may run the hdrl command.
-function(hdrl_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE hdrl::hdrl GTest::gtest_main GTest::gmock hdrl_warnings hdrl_arch)
-  target_compile_definitions(${name} PRIVATE
+# What every test's own code is compiled with. Tests read their data from the repository alone
+# (tests/data) and may run the hdrl command. A test file is assertions around calls into the
+# library, which keeps its own optimisation: -O3 on the test files cost a third more compile time
+# than -O1 and bought the suite nothing.
+function(hdrl_test_settings target)
+  target_link_libraries(${target} PRIVATE hdrl::hdrl GTest::gtest_main GTest::gmock hdrl_warnings
+    hdrl_arch)
+  target_compile_definitions(${target} PRIVATE
     HDRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HDRL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     HDRL_COMMAND="$<TARGET_FILE:hdrl>")
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+endfunction()
+
+# GoogleTest's and GoogleMock's headers take seconds to parse, in each of the suite's test files:
+# they are compiled once, here, and every test reuses them.
+add_library(hdrl_test_headers OBJECT support/precompiled_headers.cpp)
+hdrl_test_settings(hdrl_test_headers)
+target_precompile_headers(hdrl_test_headers PRIVATE <gmock/gmock.h> <gtest/gtest.h>)
+
+# hdrl_test(NAME sources...): one GoogleTest executable, its tests registered with CTest.
+function(hdrl_test name)
+  add_executable(${name} ${ARGN})
+  hdrl_test_settings(${name})
+  target_precompile_headers(${name} REUSE_FROM hdrl_test_headers)
   add_dependencies(${name} hdrl)
   # A test program is not beside the DQN plugin, as hdrl is: it is told where the plugin is.
   set(plugin_location "")

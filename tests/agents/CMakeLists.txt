@@ -13,6 +13,9 @@ if(HDRL_WITH_TORCH)
   hdrl_test(dqn_agent_test dqn_agent_test.cpp dqn_target_test.cpp gradient_clipping_test.cpp)
   target_link_libraries(dqn_agent_test PRIVATE hdrl_dqn torch)
   target_include_directories(dqn_agent_test PRIVATE ${PROJECT_SOURCE_DIR}/src/agents/dqn)
+  # LibTorch defines _GLIBCXX_USE_CXX11_ABI, which the shared precompiled headers were built
+  # without: GCC would refuse them, with a warning, in each file.
+  set_target_properties(dqn_agent_test PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
   hdrl_test(dqn_run_test dqn_determinism_test.cpp dqn_learning_test.cpp dqn_train_command_test.cpp)
 else()
   hdrl_test(dqn_unavailable_test dqn_unavailable_test.cpp)

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -15,7 +16,7 @@ namespace hdrl {
 namespace {
 
 std::string readme() {
-  std::ifstream in(std::string(HDRL_SOURCE_DIR) + "/README.md");
+  std::ifstream in(std::filesystem::path(HDRL_SOURCE_DIR) / "README.md");
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
@@ -38,7 +39,8 @@ TEST(Readme, ListsEveryRegisteredEnvironment) {
 
 TEST(Readme, NamesEveryExperiment) {
   const std::string text = readme();
-  for (const auto& name : experiment_names(std::string(HDRL_SOURCE_DIR) + "/experiments")) {
+  for (const auto& name :
+       experiment_names(std::filesystem::path(HDRL_SOURCE_DIR) / "experiments")) {
     EXPECT_NE(text.find(fmt::format("`{}`", name)), std::string::npos) << name;
   }
 }
