@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "agent_steps.hpp"
 #include "hdrl/agents/algorithms.hpp"
 #include "hdrl/agents/hdc_agent.hpp"
 #include "hdrl/hdc/phasor_encoder.hpp"
@@ -123,25 +124,14 @@ void BM_TdUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_TdUpdate)->Args({2000, 10})->Args({6000, 1});
 
-// A whole agent step as `hdrl train` runs it: act (encode one state), store, one update
-// (sample, encode 2B states, Eq. 4 on every sub-model).
+// A whole agent step as `hdrl train` runs it (agent_steps.hpp).
 void BM_AgentStep(benchmark::State& state) {
   Config config = preset_for(state.range(0) == 0 ? "bqhd" : "qhd");
   HdcAgent agent(config, kObservationSize, kActions, 0);
   const RowMatrix states = random_states(256);
-  agent.on_episode_start();
-  for (int t = 0; t < kBatch; ++t) {
-    const std::span<const float> s(states.row(t).data(), kObservationSize);
-    agent.observe({s, t % kActions, 1.0, s, false, false});
-  }
-  int t = 0;
-  for (auto _ : state) {
-    const std::span<const float> s(states.row(t % 255).data(), kObservationSize);
-    const std::span<const float> next(states.row(t % 255 + 1).data(), kObservationSize);
-    const int action = agent.act(s);
-    agent.observe({s, action, 1.0, next, false, false});
-    ++t;
-  }
+  bench::AgentSteps steps(agent, states, kActions);
+  steps.store(kBatch);
+  steps.time(state);
   state.SetItemsProcessed(state.iterations());
   state.SetLabel(state.range(0) == 0 ? "bqhd D=2000 k=10" : "qhd D=6000 k=1");
 }

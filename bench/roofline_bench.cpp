@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "agent_steps.hpp"
 #include "hdrl/agents/algorithms.hpp"
 #include "hdrl/agents/hdc_agent.hpp"
 #include "hdrl/hdc/kernels.hpp"
@@ -206,20 +207,10 @@ void BM_StepAgainstItsBound(benchmark::State& state, const StepShape& s, double 
   }
   HdcAgent agent(config, s.observation_size, s.actions, 0);
   const RowMatrix states = random_matrix(256, s.observation_size);
-  auto state_at = [&](int t) {
-    return std::span<const float>(states.row(t % 256).data(),
-                                  static_cast<std::size_t>(s.observation_size));
-  };
-  agent.on_episode_start();
-  for (int t = 0; t < stored_before; ++t)
-    agent.observe({state_at(t), t % s.actions, 1.0, state_at(t + 1), false, false});
-  int t = 0;
+  bench::AgentSteps steps(agent, states, s.actions);
+  steps.store(stored_before);
   const auto start = std::chrono::steady_clock::now();
-  for (auto _ : state) {
-    const int action = agent.act(state_at(t));
-    agent.observe({state_at(t), action, 1.0, state_at(t + 1), false, false});
-    ++t;
-  }
+  steps.time(state);
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
   state.counters["bound_us"] = bound_seconds * 1e6;
   state.counters["of_bound"] =
