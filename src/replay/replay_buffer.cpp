@@ -188,13 +188,15 @@ void ReplayBuffer::load(ByteReader& in) {
     in.fail(fmt::format("replay position {} and size {} do not fit a buffer of {}", next, size,
                         capacity_));
   }
+  next_ = next;
+  size_ = size;
   const auto stored = static_cast<std::size_t>(size);
   const auto values = stored * static_cast<std::size_t>(observation_size_);
   in.get_array_into(std::span<float>(states_.data(), values), "replay states");
   // Each s' kept as add() keeps it: the newest's aside, the others apart unless they are the
   // next slot's s. The states are in already.
   const auto width = static_cast<std::size_t>(observation_size_);
-  const int newest = (next - 1 + capacity_) % capacity_;
+  const int newest = newest_slot();
   Eigen::RowVectorXf read(observation_size_);
   in.get_array_of<float>(values, "replay next states", [&](std::size_t i, float value) {
     read(static_cast<Eigen::Index>(i % width)) = value;
@@ -229,8 +231,6 @@ void ReplayBuffer::load(ByteReader& in) {
       in.fail("a replay flag or mask bit is neither 0 nor 1");
     }
   }
-  next_ = next;
-  size_ = size;
 }
 
 }  // namespace hdrl
