@@ -21,17 +21,22 @@ add_library(hdrl_test_headers OBJECT support/precompiled_headers.cpp)
 hdrl_test_settings(hdrl_test_headers)
 target_precompile_headers(hdrl_test_headers PRIVATE <gmock/gmock.h> <gtest/gtest.h>)
 
+# A test program, like the Python module's tests, is not beside the DQN plugin as hdrl is: it is
+# told where the plugin is.
+set(hdrl_dqn_plugin_for_tests "")
+if(HDRL_WITH_TORCH)
+  set(hdrl_dqn_plugin_for_tests "HDRL_DQN_PLUGIN=${PROJECT_BINARY_DIR}/bin/libhdrl_dqn_plugin.so")
+endif()
+
 # hdrl_test(NAME sources...): one GoogleTest executable, its tests registered with CTest.
 function(hdrl_test name)
   add_executable(${name} ${ARGN})
   hdrl_test_settings(${name})
   target_precompile_headers(${name} REUSE_FROM hdrl_test_headers)
   add_dependencies(${name} hdrl)
-  # A test program is not beside the DQN plugin, as hdrl is: it is told where the plugin is.
   set(plugin_location "")
-  if(HDRL_WITH_TORCH)
-    set(plugin_location PROPERTIES ENVIRONMENT
-        "HDRL_DQN_PLUGIN=${PROJECT_BINARY_DIR}/bin/libhdrl_dqn_plugin.so")
+  if(hdrl_dqn_plugin_for_tests)
+    set(plugin_location PROPERTIES ENVIRONMENT "${hdrl_dqn_plugin_for_tests}")
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${plugin_location})
 endfunction()

@@ -12,8 +12,5 @@ set(test_environment
   "PYTHONDONTWRITEBYTECODE=1"
   "HDRL_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples/python"
   "HDRL_COMMAND=$<TARGET_FILE:hdrl>")
-# The module runs in python3, not beside the DQN plugin as hdrl is: it is told where it is.
-if(HDRL_WITH_TORCH)
-  list(APPEND test_environment "HDRL_DQN_PLUGIN=${PROJECT_BINARY_DIR}/bin/libhdrl_dqn_plugin.so")
-endif()
+list(APPEND test_environment ${hdrl_dqn_plugin_for_tests})
 set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${test_environment}")
