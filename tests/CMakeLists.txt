@@ -3,8 +3,8 @@ include(GoogleTest)
 
 # What every test's own code is compiled with. Tests read their data from the repository alone
 # (tests/data) and may run the hdrl command. A test file is assertions around calls into the
-# library, which keeps its own optimisation: -O3 on the test files cost a third more compile time
-# than -O1 and bought the suite nothing.
+# library, which keeps its own optimisation: at -O1 a test file compiles in about two thirds of
+# -O3's time, and the suite ran no slower.
 function(hdrl_test_settings target)
   target_link_libraries(${target} PRIVATE hdrl::hdrl GTest::gtest_main GTest::gmock hdrl_warnings
     hdrl_arch)
@@ -15,8 +15,8 @@ function(hdrl_test_settings target)
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
 endfunction()
 
-# GoogleTest's and GoogleMock's headers take seconds to parse, in each of the suite's test files:
-# they are compiled once, here, and every test reuses them.
+# GoogleTest's and GoogleMock's headers take over a second to parse, in each of the suite's test
+# files: they are compiled once, here, and every test reuses them.
 add_library(hdrl_test_headers OBJECT support/precompiled_headers.cpp)
 hdrl_test_settings(hdrl_test_headers)
 target_precompile_headers(hdrl_test_headers PRIVATE <gmock/gmock.h> <gtest/gtest.h>)

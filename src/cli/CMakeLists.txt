@@ -18,7 +18,7 @@ add_executable(hdrl
 target_link_libraries(hdrl PRIVATE hdrl::hdrl CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   ${hdrl_own_code})
 target_compile_definitions(hdrl PRIVATE HDRL_VERSION="${PROJECT_VERSION}")
-# CLI11 is header-only and takes seconds to parse: once for all the command's files.
+# CLI11 is header-only and takes over a second to parse: once for all the command's files.
 target_precompile_headers(hdrl PRIVATE <CLI/CLI.hpp>)
 if(HDRL_WITH_MPI)
   if(NOT MPI_CXX_FOUND)
