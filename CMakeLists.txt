@@ -5,6 +5,13 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# A target's files are compiled together, a few to a unit: each file alone paid again for the
+# headers they share (CLI11, fmt, Eigen, LibTorch), and the command's 16 files compiled in a
+# third of the time together. So names local to a file (an anonymous namespace, static) must
+# be unique within its library. -DCMAKE_UNITY_BUILD=OFF compiles file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

@@ -12,14 +12,14 @@
 namespace hdrl {
 namespace {
 
-constexpr const char* kName = "MountainCar-v0";
+constexpr const char* kMountainCarName = "MountainCar-v0";
 
 constexpr double kMinPosition = -1.2;
 constexpr double kMaxPosition = 0.6;
 constexpr double kMaxSpeed = 0.07;
 constexpr double kGoalPosition = 0.5;
 constexpr double kForce = 0.001;
-constexpr double kGravity = 0.0025;
+constexpr double kHillGravity = 0.0025;
 
 }  // namespace
 
@@ -36,9 +36,9 @@ Observation MountainCar::reset(std::optional<std::uint64_t> seed) {
 }
 
 StepResult MountainCar::step(int action) {
-  envs_detail::check_action(action_space_, action, kName);
+  envs_detail::check_action(action_space_, action, kMountainCarName);
   // Gymnasium sums the bracket before adding it to the velocity.
-  velocity_ = velocity_ + ((action - 1) * kForce + std::cos(3 * position_) * (-kGravity));
+  velocity_ = velocity_ + ((action - 1) * kForce + std::cos(3 * position_) * (-kHillGravity));
   velocity_ = std::clamp(velocity_, -kMaxSpeed, kMaxSpeed);
   position_ = position_ + velocity_;
   position_ = std::clamp(position_, kMinPosition, kMaxPosition);
@@ -51,7 +51,7 @@ StepResult MountainCar::step(int action) {
 std::vector<double> MountainCar::state() const { return {position_, velocity_}; }
 
 void MountainCar::set_state(std::span<const double> state) {
-  envs_detail::check_state_size(state, 2, kName);
+  envs_detail::check_state_size(state, 2, kMountainCarName);
   position_ = state[0];
   velocity_ = state[1];
 }
