@@ -7,6 +7,9 @@ if(HDRL_WITH_TORCH)
   # hdrl_dqn: the agent itself, for the plugin and for the tests and benchmarks that use
   # DqnAgent directly. Position-independent, with the libraries it needs, to go into the module.
   add_library(hdrl_dqn STATIC dqn_agent.cpp)
+  # Alone in its library, it gains nothing from a unity build, where g++ would take it for a
+  # header and warn of its file-local network types inside DqnAgent (-Wsubobject-linkage).
+  set_source_files_properties(dqn_agent.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   target_link_libraries(hdrl_dqn PUBLIC hdrl_off_policy PRIVATE torch fmt::fmt ${hdrl_own_code})
   set_target_properties(hdrl_dqn hdrl_replay PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
