@@ -171,15 +171,16 @@ void train_from_scratch(const TrainArgs& args) {
       make_agent(args.algo, config, static_cast<int>(start.env->observation_space().size()),
                  start.env->action_space().n, args.seed);
   if (!args.init_from.empty()) {
-    TrainedRun trained = load_trained_run(args.init_from);
-    if (trained.run.args.algo != args.algo) {
+    // Loaded straight into this run's agent: its shape is checked against this run's config.
+    const SavedRun saved = read_saved_run(args.init_from);
+    if (saved.run.args.algo != args.algo) {
       throw Error(fmt::format("--init-from {}: its agent is {}, this run's is {}", args.init_from,
-                              trained.run.args.algo, args.algo));
+                              saved.run.args.algo, args.algo));
     }
-    restore_agent(trained.checkpoint, *start.agent);
+    restore_agent(saved.checkpoint, *start.agent);
     std::cout << fmt::format("starting from the agent of {} ({} episodes, {} steps)\n",
-                             args.init_from, trained.checkpoint.progress.totals.episodes,
-                             trained.checkpoint.progress.totals.total_steps);
+                             args.init_from, saved.checkpoint.progress.totals.episodes,
+                             saved.checkpoint.progress.totals.total_steps);
   }
   train(args, config, std::move(start));
 }

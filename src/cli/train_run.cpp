@@ -63,7 +63,7 @@ DescribedRun read_run_description(const nlohmann::json& description, const std::
   }
 }
 
-TrainedRun load_trained_run(const std::filesystem::path& directory) {
+SavedRun read_saved_run(const std::filesystem::path& directory) {
   const std::filesystem::path path = directory / kCheckpointFileName;
   if (!std::filesystem::exists(path)) {
     throw Error(fmt::format("'{}' holds no checkpoint ({} is missing)", directory.string(),
@@ -71,13 +71,19 @@ TrainedRun load_trained_run(const std::filesystem::path& directory) {
   }
   TrainingCheckpoint checkpoint = read_training_checkpoint(path);
   DescribedRun run = read_run_description(checkpoint.run, checkpoint.source);
-  std::unique_ptr<Env> env = make_env(run.args.env, parse_env_options(run.args.env_opts));
+  return {.run = std::move(run), .checkpoint = std::move(checkpoint)};
+}
+
+TrainedRun load_trained_run(const std::filesystem::path& directory) {
+  SavedRun saved = read_saved_run(directory);
+  const TrainArgs& args = saved.run.args;
+  std::unique_ptr<Env> env = make_env(args.env, parse_env_options(args.env_opts));
   std::unique_ptr<Agent> agent =
-      make_agent(run.args.algo, run.config, static_cast<int>(env->observation_space().size()),
-                 env->action_space().n, run.args.seed);
-  restore_agent(checkpoint, *agent);
-  return {.run = std::move(run),
-          .checkpoint = std::move(checkpoint),
+      make_agent(args.algo, saved.run.config, static_cast<int>(env->observation_space().size()),
+                 env->action_space().n, args.seed);
+  restore_agent(saved.checkpoint, *agent);
+  return {.run = std::move(saved.run),
+          .checkpoint = std::move(saved.checkpoint),
           .env = std::move(env),
           .agent = std::move(agent)};
 }

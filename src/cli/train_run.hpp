@@ -50,6 +50,15 @@ struct DescribedRun {
 // Throws hdrl::Error, naming `source`, for a description that lacks a field or has a wrong one.
 DescribedRun read_run_description(const nlohmann::json& description, const std::string& source);
 
+// A run's checkpoint, read and checked but not loaded into an agent, and the run it describes.
+struct SavedRun {
+  DescribedRun run;
+  TrainingCheckpoint checkpoint;
+};
+// `directory` is a run's --out. Throws hdrl::Error naming the problem: no checkpoint, a bad file,
+// a malformed description.
+SavedRun read_saved_run(const std::filesystem::path& directory);
+
 // The agent a run's checkpoint saved, made as the run made it and loaded; its environment too.
 struct TrainedRun {
   DescribedRun run;
@@ -57,8 +66,8 @@ struct TrainedRun {
   std::unique_ptr<Env> env;
   std::unique_ptr<Agent> agent;
 };
-// `directory` is a run's --out. Throws hdrl::Error naming the problem: no checkpoint, a bad file,
-// an agent of another algorithm or shape; no half-loaded agent ever leaves it.
+// Throws hdrl::Error as read_saved_run does, and for an agent of another algorithm or shape; no
+// half-loaded agent ever leaves it.
 TrainedRun load_trained_run(const std::filesystem::path& directory);
 
 }  // namespace hdrl::cli
