@@ -84,9 +84,8 @@ struct RunStart {
   std::optional<TrainingCheckpoint> checkpoint{};  // a resumed run's
 };
 
-void train(const TrainArgs& args, const Config& config, RunStart start) {
+void train(const TrainArgs& args, const TrainingPlan& plan, const Config& config, RunStart start) {
   const EnvOptions env_options = parse_env_options(args.env_opts);
-  const TrainingPlan plan = build_plan(args);
   Env& env = *start.env;
   Agent& agent = *start.agent;
   // Evaluation plays on an environment of its own, so that training's episodes stay as they are.
@@ -163,7 +162,7 @@ void train(const TrainArgs& args, const Config& config, RunStart start) {
 
 void train_from_scratch(const TrainArgs& args) {
   const EnvOptions env_options = parse_env_options(args.env_opts);
-  build_plan(args);  // a bad flag is named before anything is made
+  const TrainingPlan plan = build_plan(args);  // a bad flag is named before anything is made
   RunStart start{.env = make_env(args.env, env_options)};
   const Config config = build_config(args);
   report_task_defaults(args);
@@ -182,7 +181,7 @@ void train_from_scratch(const TrainArgs& args) {
                              args.init_from, saved.checkpoint.progress.totals.episodes,
                              saved.checkpoint.progress.totals.total_steps);
   }
-  train(args, config, std::move(start));
+  train(args, plan, config, std::move(start));
 }
 
 void resume_run(const std::string& directory) {
@@ -202,7 +201,7 @@ void resume_run(const std::string& directory) {
   }
   std::cout << fmt::format("resuming {} on {} (seed {}) after episode {}\n", args.algo, args.env,
                            args.seed, trained.checkpoint.progress.totals.episodes);
-  train(args, trained.run.config,
+  train(args, build_plan(args), trained.run.config,
         {.env = std::move(trained.env),
          .agent = std::move(trained.agent),
          .checkpoint = std::move(trained.checkpoint)});
