@@ -79,13 +79,14 @@ TrainingPlan build_plan(const TrainArgs& args) {
 
 // Where a run starts: from scratch, or where its checkpoint left it.
 struct RunStart {
+  EnvOptions env_options{};
   std::unique_ptr<Env> env{};
   std::unique_ptr<Agent> agent{};
   std::optional<TrainingCheckpoint> checkpoint{};  // a resumed run's
 };
 
 void train(const TrainArgs& args, const TrainingPlan& plan, const Config& config, RunStart start) {
-  const EnvOptions env_options = parse_env_options(args.env_opts);
+  const EnvOptions& env_options = start.env_options;
   Env& env = *start.env;
   Agent& agent = *start.agent;
   // Evaluation plays on an environment of its own, so that training's episodes stay as they are.
@@ -161,9 +162,9 @@ void train(const TrainArgs& args, const TrainingPlan& plan, const Config& config
 }
 
 void train_from_scratch(const TrainArgs& args) {
-  const EnvOptions env_options = parse_env_options(args.env_opts);
+  RunStart start{.env_options = parse_env_options(args.env_opts)};
   const TrainingPlan plan = build_plan(args);  // a bad flag is named before anything is made
-  RunStart start{.env = make_env(args.env, env_options)};
+  start.env = make_env(args.env, start.env_options);
   const Config config = build_config(args);
   report_task_defaults(args);
   start.agent =
@@ -202,7 +203,8 @@ void resume_run(const std::string& directory) {
   std::cout << fmt::format("resuming {} on {} (seed {}) after episode {}\n", args.algo, args.env,
                            args.seed, trained.checkpoint.progress.totals.episodes);
   train(args, build_plan(args), trained.run.config,
-        {.env = std::move(trained.env),
+        {.env_options = std::move(trained.env_options),
+         .env = std::move(trained.env),
          .agent = std::move(trained.agent),
          .checkpoint = std::move(trained.checkpoint)});
 }

@@ -77,13 +77,15 @@ SavedRun read_saved_run(const std::filesystem::path& directory) {
 TrainedRun load_trained_run(const std::filesystem::path& directory) {
   SavedRun saved = read_saved_run(directory);
   const TrainArgs& args = saved.run.args;
-  std::unique_ptr<Env> env = make_env(args.env, parse_env_options(args.env_opts));
+  EnvOptions env_options = parse_env_options(args.env_opts);
+  std::unique_ptr<Env> env = make_env(args.env, env_options);
   std::unique_ptr<Agent> agent =
       make_agent(args.algo, saved.run.config, static_cast<int>(env->observation_space().size()),
                  env->action_space().n, args.seed);
   restore_agent(saved.checkpoint, *agent);
   return {.run = std::move(saved.run),
           .checkpoint = std::move(saved.checkpoint),
+          .env_options = std::move(env_options),
           .env = std::move(env),
           .agent = std::move(agent)};
 }

@@ -63,6 +63,7 @@ SavedRun read_saved_run(const std::filesystem::path& directory);
 struct TrainedRun {
   DescribedRun run;
   TrainingCheckpoint checkpoint;
+  EnvOptions env_options;  // run.args.env_opts, parsed
   std::unique_ptr<Env> env;
   std::unique_ptr<Agent> agent;
 };
