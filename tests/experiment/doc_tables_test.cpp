@@ -111,11 +111,42 @@ TEST_F(DocTables, EpisodeCountsCountEveryEpisodeOfEveryTrial) {
   const auto lines = table("episode_counts.py", "--min-return 0");
   ASSERT_EQ(lines.size(), 3U);
   const auto cells = cells_of(lines[2]);
-  ASSERT_EQ(cells.size(), 7U);
+  ASSERT_EQ(cells.size(), 8U);
   EXPECT_EQ(cells[2], "Chain-10");
   // Every return is >= 0 on the chain: 2 seeds x 3 episodes, each one of N + 8 = 18 steps.
   EXPECT_EQ(cells[3], "6 of 6");
   EXPECT_EQ(cells[5], "18");
+}
+
+TEST_F(DocTables, EpisodeCountsAfterAnEpisodeCountOnlyTheLaterOnesAndCanGiveEachSeedARow) {
+  // Seed s returns 100 from episode 3 + s on, in 40 + 10 s steps; the misses take 250.
+  for (const int seed : {0, 1}) {
+    const fs::path trial = dir_ / "experiment" / "trials" / "default" / "bqhd" / "Acrobot-sparse" /
+                           fmt::format("seed-{}", seed);
+    fs::create_directories(trial);
+    std::string csv = "episode,return,length,total_steps,wall_seconds\n";
+    for (int episode = 1; episode <= 6; ++episode) {
+      const bool reached = episode >= 3 + seed;
+      csv += fmt::format("{},{},{},0,0.1\n", episode, reached ? 100 : 0,
+                         reached ? 40 + 10 * seed : 250);
+    }
+    write_file((trial / "episodes.csv").lexically_relative(dir_).string(), csv);
+  }
+  const auto lines = table("episode_counts.py", "--min-return 100 --after 2 --per-seed");
+  ASSERT_EQ(lines.size(), 4U);
+  const auto first_seed = cells_of(lines[2]);
+  const auto second_seed = cells_of(lines[3]);
+  ASSERT_EQ(first_seed.size(), 8U);
+  ASSERT_EQ(second_seed.size(), 8U);
+  EXPECT_EQ(first_seed[2], "Acrobot-sparse seed-0");
+  EXPECT_EQ(first_seed[3], "4 of 4");
+  EXPECT_EQ(first_seed[7], "40");
+  EXPECT_EQ(second_seed[3], "3 of 4");
+  EXPECT_EQ(second_seed[5], "100");  // (250 + 3 x 50) / 4
+  EXPECT_EQ(second_seed[7], "50");
+  const auto pooled = table("episode_counts.py", "--min-return 100 --after 2");
+  ASSERT_EQ(pooled.size(), 3U);
+  EXPECT_EQ(cells_of(pooled[2])[3], "7 of 8");
 }
 
 TEST_F(DocTables, FirstReachFindsTheFirstWholeWindowAtTheThresholdAndCountsTheBudget) {
