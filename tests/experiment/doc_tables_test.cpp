@@ -53,6 +53,14 @@ class DocTables : public testing::ScratchDirectoryTest {
                                    name, (dir_ / "experiment").string(), arguments));
   }
 
+  // A file of trial DIR/trials/GROUP/seed-SEED, GROUP being VARIANT/ALGO/ENV.
+  void write_trial_file(const std::string& group, int seed, const std::string& name,
+                        const std::string& contents) {
+    const fs::path trial = dir_ / "experiment" / "trials" / group / fmt::format("seed-{}", seed);
+    fs::create_directories(trial);
+    write_file((trial / name).lexically_relative(dir_).string(), contents);
+  }
+
   // The script's table, line by line; none if it failed.
   std::vector<std::string> table(const std::string& name, const std::string& arguments) const {
     const auto result = script(name, arguments);
@@ -121,16 +129,13 @@ TEST_F(DocTables, EpisodeCountsCountEveryEpisodeOfEveryTrial) {
 TEST_F(DocTables, EpisodeCountsAfterAnEpisodeCountOnlyTheLaterOnesAndCanGiveEachSeedARow) {
   // Seed s returns 100 from episode 3 + s on, in 40 + 10 s steps; the misses take 250.
   for (const int seed : {0, 1}) {
-    const fs::path trial = dir_ / "experiment" / "trials" / "default" / "bqhd" / "Acrobot-sparse" /
-                           fmt::format("seed-{}", seed);
-    fs::create_directories(trial);
     std::string csv = "episode,return,length,total_steps,wall_seconds\n";
     for (int episode = 1; episode <= 6; ++episode) {
       const bool reached = episode >= 3 + seed;
       csv += fmt::format("{},{},{},0,0.1\n", episode, reached ? 100 : 0,
                          reached ? 40 + 10 * seed : 250);
     }
-    write_file((trial / "episodes.csv").lexically_relative(dir_).string(), csv);
+    write_trial_file("default/bqhd/Acrobot-sparse", seed, "episodes.csv", csv);
   }
   const auto lines = table("episode_counts.py", "--min-return 100 --after 2 --per-seed");
   ASSERT_EQ(lines.size(), 4U);
@@ -153,15 +158,12 @@ TEST_F(DocTables, FirstReachFindsTheFirstWholeWindowAtTheThresholdAndCountsTheBu
   // Seed 0: returns 0 for ten episodes, then 10: the 20-episode average first reaches 5 at
   // episode 20 (ten 0s and ten 10s), after 20 x 7 = 140 steps. Seed 1 never returns more than 0.
   for (const int seed : {0, 1}) {
-    const fs::path trial = dir_ / "experiment" / "trials" / "zoo" / "ddqn" / "Chain-10" /
-                           fmt::format("seed-{}", seed);
-    fs::create_directories(trial);
     std::string csv = "episode,return,length,total_steps,wall_seconds,furthest_state\n";
     for (int episode = 1; episode <= 30; ++episode) {
       const int episode_return = seed == 0 && episode > 10 ? 10 : 0;
       csv += fmt::format("{},{},7,{},0.1,1\n", episode, episode_return, 7 * episode);
     }
-    write_file((trial / "episodes.csv").lexically_relative(dir_).string(), csv);
+    write_trial_file("zoo/ddqn/Chain-10", seed, "episodes.csv", csv);
   }
   const auto lines = table("first_reach.py", "--threshold Chain-10=5 --within Chain-10=100");
   ASSERT_EQ(lines.size(), 3U);
@@ -180,11 +182,9 @@ TEST_F(DocTables, FirstReachFindsTheFirstWholeWindowAtTheThresholdAndCountsTheBu
 }
 
 TEST_F(DocTables, FirstReachReadsGreedyEvaluationsWhenAsked) {
-  const fs::path trial = dir_ / "experiment" / "trials" / "zoo" / "ddqn" / "CartPole-v1" / "seed-3";
-  fs::create_directories(trial);
-  write_file((trial / "evaluations.csv").lexically_relative(dir_).string(),
-             "total_steps,episodes,mean_return,min_return,max_return\n"
-             "2500,90,120,9,500\n5000,130,480,400,500\n7500,150,500,500,500\n");
+  write_trial_file("zoo/ddqn/CartPole-v1", 3, "evaluations.csv",
+                   "total_steps,episodes,mean_return,min_return,max_return\n"
+                   "2500,90,120,9,500\n5000,130,480,400,500\n7500,150,500,500,500\n");
   const auto lines = table("first_reach.py", "--evaluations --threshold CartPole-v1=475");
   ASSERT_EQ(lines.size(), 3U);
   EXPECT_THAT(lines[0], HasSubstr("greedy evaluation's mean"));
