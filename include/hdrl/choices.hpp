@@ -13,8 +13,8 @@ namespace hdrl {
 enum class ModelInit { normal, zero };
 // When the acting sub-model (or network) is re-drawn.
 enum class Resample { step, episode };
-// What target_sync counts.
-enum class SyncUnit { steps, episodes };
+// What target_sync and learning_starts count.
+enum class CountUnit { steps, episodes };
 // When a bootstrap mask is drawn: for every stored transition (the paper's optimisation, the
 // default) or once per episode, shared by all of its transitions (the unoptimised original,
 // docs/method.md §5).
@@ -33,8 +33,8 @@ inline constexpr ChoiceName<ModelInit> kModelInitNames[]{{ModelInit::normal, "no
                                                          {ModelInit::zero, "zero"}};
 inline constexpr ChoiceName<Resample> kResampleNames[]{{Resample::step, "step"},
                                                        {Resample::episode, "episode"}};
-inline constexpr ChoiceName<SyncUnit> kSyncUnitNames[]{{SyncUnit::steps, "steps"},
-                                                       {SyncUnit::episodes, "episodes"}};
+inline constexpr ChoiceName<CountUnit> kCountUnitNames[]{{CountUnit::steps, "steps"},
+                                                         {CountUnit::episodes, "episodes"}};
 inline constexpr ChoiceName<MaskDraw> kMaskDrawNames[]{{MaskDraw::per_transition, "step"},
                                                        {MaskDraw::per_episode, "episode"}};
 inline constexpr ChoiceName<PriorUnit> kPriorUnitNames[]{{PriorUnit::q, "q"},
@@ -43,7 +43,7 @@ inline constexpr ChoiceName<PriorUnit> kPriorUnitNames[]{{PriorUnit::q, "q"},
 // Every value of a choice with its name, found by overload on the choice's type.
 constexpr std::span<const ChoiceName<ModelInit>> choice_names(ModelInit) { return kModelInitNames; }
 constexpr std::span<const ChoiceName<Resample>> choice_names(Resample) { return kResampleNames; }
-constexpr std::span<const ChoiceName<SyncUnit>> choice_names(SyncUnit) { return kSyncUnitNames; }
+constexpr std::span<const ChoiceName<CountUnit>> choice_names(CountUnit) { return kCountUnitNames; }
 constexpr std::span<const ChoiceName<MaskDraw>> choice_names(MaskDraw) { return kMaskDrawNames; }
 constexpr std::span<const ChoiceName<PriorUnit>> choice_names(PriorUnit) { return kPriorUnitNames; }
 

@@ -29,10 +29,11 @@ struct CommonConfig {
   double gamma = 0.99;
   int batch_size = 32;
   int learning_starts = 0;
+  CountUnit learning_starts_unit = CountUnit::steps;
   int train_every = 1;
   int gradient_steps = 1;
   int target_sync = 100;
-  SyncUnit target_sync_unit = SyncUnit::steps;
+  CountUnit target_sync_unit = CountUnit::steps;
   int replay_capacity = 100000;
   double epsilon_start = 0.0;
   int epsilon_decay = 10000;
@@ -82,7 +83,7 @@ struct Range {
 // A key's member of Config (of one of its sections: the pointers convert to Config's).
 using ConfigField =
     std::variant<int Config::*, double Config::*, bool Config::*, ModelInit Config::*,
-                 Resample Config::*, SyncUnit Config::*, MaskDraw Config::*, PriorUnit Config::*,
+                 Resample Config::*, CountUnit Config::*, MaskDraw Config::*, PriorUnit Config::*,
                  std::vector<double> Config::*, std::vector<int> Config::*>;
 
 struct ConfigKey {

@@ -37,7 +37,7 @@ Config dqn_preset() {
   config.batch_size = 64;
   config.replay_capacity = 100000;
   config.target_sync = 100;
-  config.target_sync_unit = SyncUnit::steps;
+  config.target_sync_unit = CountUnit::steps;
   config.prior_scale = 0.0;
   return config;
 }

@@ -27,17 +27,20 @@ double StepSchedule::epsilon() const {
 
 StepDue StepSchedule::count_step(int replay_size) {
   ++state_.steps;
+  const bool warmed_up = config_.learning_starts_unit == CountUnit::steps
+                             ? state_.steps > config_.learning_starts
+                             : state_.episodes >= config_.learning_starts;
   return {
-      .train = replay_size >= config_.batch_size && state_.steps > config_.learning_starts &&
-               state_.steps % config_.train_every == 0,
+      .train =
+          replay_size >= config_.batch_size && warmed_up && state_.steps % config_.train_every == 0,
       .sync_target =
-          config_.target_sync_unit == SyncUnit::steps && state_.steps % config_.target_sync == 0,
+          config_.target_sync_unit == CountUnit::steps && state_.steps % config_.target_sync == 0,
   };
 }
 
 bool StepSchedule::count_episode() {
   ++state_.episodes;
-  return config_.target_sync_unit == SyncUnit::episodes &&
+  return config_.target_sync_unit == CountUnit::episodes &&
          state_.episodes % config_.target_sync == 0;
 }
 

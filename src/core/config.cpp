@@ -61,6 +61,9 @@ std::vector<ConfigKey> make_keys() {
        "environment steps before the first training update (the updates wait for a full "
        "minibatch as well); 0 = from the first full minibatch",
        Range{0, 1 << 30}},
+      {"learning_starts_unit", &Config::learning_starts_unit,
+       "unit of learning_starts: steps, or episodes (no update until that many episodes have "
+       "ended, the same warm-up in episodes at every episode length)"},
       {"train_every", &Config::train_every, "environment steps between training updates",
        Range{1, 1 << 20}},
       {"gradient_steps", &Config::gradient_steps,

@@ -27,7 +27,7 @@ TEST(DdqnConfig, PresetHasTheDefaultsOfTheMethodsKeyTable) {
   EXPECT_EQ(ddqn.epsilon_min, 0.05);
   EXPECT_EQ(ddqn.epsilon_decay, 10000);
   EXPECT_EQ(ddqn.target_sync, 100);
-  EXPECT_EQ(ddqn.target_sync_unit, SyncUnit::steps);
+  EXPECT_EQ(ddqn.target_sync_unit, CountUnit::steps);
   EXPECT_EQ(ddqn.hidden_sizes, (std::vector<int>{128, 256}));
   EXPECT_EQ(ddqn.threads, 1);
   EXPECT_EQ(ddqn.prior_scale, 0.0);

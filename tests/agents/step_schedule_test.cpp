@@ -41,6 +41,19 @@ TEST(StepSchedule, WaitsForLearningStartsStepsBeforeTheFirstUpdate) {
             (std::vector<long long>{9, 12, 15}));
 }
 
+TEST(StepSchedule, WaitsForLearningStartsEpisodesToEndWhenCountingEpisodes) {
+  CommonConfig config = schedule_config();
+  config.learning_starts = 2;
+  config.learning_starts_unit = CountUnit::episodes;
+  StepSchedule schedule(config);
+  std::vector<long long> due;
+  for (int step = 1; step <= 15; ++step) {
+    if (schedule.count_step(step).train) due.push_back(step);
+    if (step == 5 || step == 10) schedule.count_episode();  // episodes of 5 steps
+  }
+  EXPECT_EQ(due, (std::vector<long long>{12, 15}));
+}
+
 TEST(StepSchedule, CopiesTheTargetEveryTargetSyncSteps) {
   StepSchedule schedule(schedule_config());
   EXPECT_EQ(due_steps(schedule, 12, [](StepDue due) { return due.sync_target; }),
@@ -50,7 +63,7 @@ TEST(StepSchedule, CopiesTheTargetEveryTargetSyncSteps) {
 
 TEST(StepSchedule, CopiesTheTargetEveryTargetSyncEpisodesWhenCountingEpisodes) {
   CommonConfig config = schedule_config();
-  config.target_sync_unit = SyncUnit::episodes;
+  config.target_sync_unit = CountUnit::episodes;
   StepSchedule schedule(config);
   EXPECT_TRUE(due_steps(schedule, 12, [](StepDue due) { return due.sync_target; }).empty());
   std::vector<long long> due;

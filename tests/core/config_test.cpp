@@ -117,6 +117,7 @@ INSTANTIATE_TEST_SUITE_P(
                       OutOfRange{"model_init=uniform", "'model_init' = 'uniform' is not one of"},
                       OutOfRange{"resample=never", "'resample'"},
                       OutOfRange{"target_sync_unit=hours", "'target_sync_unit'"},
+                      OutOfRange{"learning_starts_unit=hours", "'learning_starts_unit'"},
                       OutOfRange{"obs_scale=1,nan", "'obs_scale'"}),
     [](const ::testing::TestParamInfo<OutOfRange>& range) {
       return testing::camel_case(range.param.assignment);

@@ -21,7 +21,7 @@ struct ScheduleState {
 
 // What is due once a transition is stored.
 struct StepDue {
-  bool train = false;        // every train_every steps after learning_starts, with a full minibatch
+  bool train = false;        // every train_every steps after the warm-up, with a full minibatch
   bool sync_target = false;  // every target_sync steps (target_sync_unit = steps)
 };
 
