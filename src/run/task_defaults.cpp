@@ -64,9 +64,27 @@ const TaskDefault kChainStep{
 const TaskDefault kChainWarmUp{
     "learning_starts=700",
     "updates from the first minibatch cancelled the priors' optimism along the whole chain "
-    "before a right-leaning sub-model had acted: seed 3 solved no length from 50 on without it "
+    "before a right-leaning sub-model had acted: seed 3 solved no length from 50 on without it; "
+    "the chain experiment's QHD and TQHD rows ran with it (docs/REPRODUCTION.md, tuning log)",
+    std::vector<std::string_view>{"qhd", "tqhd"}};
+// BQHD's warm-up counts whole episodes, so that as many sub-models act on their priors alone
+// before the first update at every length (700 steps are 37 episodes of Chain-10, 6 of
+// Chain-100), and a longer discount slows the decay of the optimism the updates then cancel.
+const TaskDefault kChainBqhdWarmUp{
+    "learning_starts=20",
+    "20 episodes acted by the priors alone: at 700 steps Chain-80 seed 0 never solved, as none of "
+    "its right-leaning sub-models had acted before the updates began (docs/REPRODUCTION.md, "
+    "tuning log)",
+    std::vector<std::string_view>{"bqhd"}};
+const TaskDefault kChainBqhdWarmUpUnit{"learning_starts_unit=episodes",
+                                       "the warm-up above counts episodes",
+                                       std::vector<std::string_view>{"bqhd"}};
+const TaskDefault kChainBqhdDiscount{
+    "gamma=0.999",
+    "with the warm-up above, BQHD solved every tuning seed at every length, each sooner than "
+    "BDQN's mean; with 0.99 Chain-100 took 122 episodes against BDQN's 108.5 "
     "(docs/REPRODUCTION.md, tuning log)",
-    kEncoderAlgorithms};
+    std::vector<std::string_view>{"bqhd"}};
 const TaskDefault kChainPrior{
     "prior_scale=0.5",
     "a spread of 0.5 in Q units solved 5 of 5 tuning seeds at N = 10, 20, 50 and 100, by episode "
@@ -105,7 +123,9 @@ const std::map<std::string_view, std::vector<TaskDefault>>& table() {
       {"CartPole-long", {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior}},
       {"Acrobot-v1", {kAcrobotScale}},
       {"Acrobot-sparse", {kAcrobotScale, kAcrobotPriorUnit, kAcrobotPrior}},
-      {"Chain-N", {kChainScale, kChainStep, kChainWarmUp, kChainPrior}},
+      {"Chain-N",
+       {kChainScale, kChainStep, kChainWarmUp, kChainBqhdWarmUp, kChainBqhdWarmUpUnit,
+        kChainBqhdDiscount, kChainPrior}},
       {"DeepSea-N", {kDeepSeaScale, kDeepSeaStep, kDeepSeaPrior, kDeepSeaEnsembleSize}},
   };
   return defaults;

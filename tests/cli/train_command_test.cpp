@@ -91,7 +91,9 @@ TEST_F(TrainCommand, NamesTheTaskDefaultsItStartsFromAndWhy) {
   const auto chain = run_hdrl("train --algo bqhd --env Chain-30 --episodes 1 --out " + out("chain"));
   ASSERT_EQ(chain.exit_code, 0) << chain.output;
   EXPECT_THAT(chain.output, HasSubstr("Chain-30 defaults for bqhd"));
-  EXPECT_THAT(chain.output, HasSubstr("learning_starts=700: "));
+  EXPECT_THAT(chain.output, HasSubstr("learning_starts=20: "));
+  EXPECT_THAT(chain.output, HasSubstr("learning_starts_unit=episodes: "));
+  EXPECT_THAT(chain.output, Not(HasSubstr("learning_starts=700")));
 
   const auto car = run_hdrl(
       "train --algo bqhd --env MountainCar-v0 --episodes 1 --set dim=64 --out " + out("car"));

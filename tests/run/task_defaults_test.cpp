@@ -33,12 +33,21 @@ TEST(TaskDefaults, HoldForEveryLengthOfTheChain) {
     Config config = preset_for("bqhd");
     apply_task_defaults(config, env, "bqhd");
     EXPECT_EQ(config.obs_scale, (std::vector<double>{0.05})) << env;
-    EXPECT_EQ(config.learning_starts, 700) << env;
+    EXPECT_EQ(config.learning_starts, 20) << env;
+    EXPECT_EQ(config.learning_starts_unit, CountUnit::episodes) << env;
+    EXPECT_EQ(config.gamma, 0.999) << env;
     EXPECT_EQ(config.prior_scale, 0.5) << env;
+  }
+  for (const char* algorithm : {"qhd", "tqhd"}) {
+    Config config = preset_for(algorithm);
+    apply_task_defaults(config, "Chain-20", algorithm);
+    EXPECT_EQ(config.obs_scale, (std::vector<double>{0.05})) << algorithm;
+    EXPECT_EQ(config.learning_starts, 700) << algorithm;
+    EXPECT_EQ(config.learning_starts_unit, CountUnit::steps) << algorithm;
+    EXPECT_EQ(config.gamma, 0.99) << algorithm;
   }
   Config qhd = preset_for("qhd");
   apply_task_defaults(qhd, "Chain-20", "qhd");
-  EXPECT_EQ(qhd.obs_scale, (std::vector<double>{0.05}));
   EXPECT_EQ(qhd.prior_scale, 0.0);
 }
 
