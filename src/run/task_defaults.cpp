@@ -14,6 +14,9 @@ namespace {
 constexpr AlgorithmFamily kEncoderAlgorithms = AlgorithmFamily::hdc;
 // The prior is the ensembles' alone.
 const std::vector<std::string_view> kEnsembles{"tqhd", "bqhd"};
+// Chain's warm-up and discount were tuned for BQHD; the others keep those their rows ran with.
+const std::vector<std::string_view> kBqhd{"bqhd"};
+const std::vector<std::string_view> kQhdAndTqhd{"qhd", "tqhd"};
 
 // The encoder's bandwidth: with Theta ~ N(0, 1) two encodings are about exp(-|s - s'|^2 / 2)
 // alike, so each observation is scaled until its typical range spans a few radians of phase.
@@ -66,7 +69,7 @@ const TaskDefault kChainWarmUp{
     "updates from the first minibatch cancelled the priors' optimism along the whole chain "
     "before a right-leaning sub-model had acted: seed 3 solved no length from 50 on without it; "
     "the chain experiment's QHD and TQHD rows ran with it (docs/REPRODUCTION.md, tuning log)",
-    std::vector<std::string_view>{"qhd", "tqhd"}};
+    kQhdAndTqhd};
 // BQHD's warm-up counts whole episodes, so that as many sub-models act on their priors alone
 // before the first update at every length (700 steps are 37 episodes of Chain-10, 6 of
 // Chain-100), and a longer discount slows the decay of the optimism the updates then cancel.
@@ -75,16 +78,15 @@ const TaskDefault kChainBqhdWarmUp{
     "20 episodes acted by the priors alone: at 700 steps Chain-80 seed 0 never solved, as none of "
     "its right-leaning sub-models had acted before the updates began (docs/REPRODUCTION.md, "
     "tuning log)",
-    std::vector<std::string_view>{"bqhd"}};
+    kBqhd};
 const TaskDefault kChainBqhdWarmUpUnit{"learning_starts_unit=episodes",
-                                       "the warm-up above counts episodes",
-                                       std::vector<std::string_view>{"bqhd"}};
+                                       "the warm-up above counts episodes", kBqhd};
 const TaskDefault kChainBqhdDiscount{
     "gamma=0.999",
     "with the warm-up above, BQHD solved every tuning seed at every length, each sooner than "
     "BDQN's mean; with 0.99 Chain-100 took 122 episodes against BDQN's 108.5 "
     "(docs/REPRODUCTION.md, tuning log)",
-    std::vector<std::string_view>{"bqhd"}};
+    kBqhd};
 const TaskDefault kChainPrior{
     "prior_scale=0.5",
     "a spread of 0.5 in Q units solved 5 of 5 tuning seeds at N = 10, 20, 50 and 100, by episode "
