@@ -91,6 +91,10 @@ struct ConfigKey {
   ConfigField field;
   std::string_view meaning;
   std::variant<std::monostate, Range> allowed{};  // a choice's values are its type's
+  // For a key added after checkpoints existed: the value that does what builds before the key
+  // did. A recorded config (a checkpoint, a summary.json) that lacks the key is read with it, so
+  // that an older run resumes exactly; a key without one must be recorded.
+  std::string_view value_before_key{};
 };
 
 const std::vector<ConfigKey>& config_keys();
@@ -127,7 +131,8 @@ void validate(const Config& config);
 
 nlohmann::json to_json(const Config& config);
 // to_json's inverse, for the config a checkpoint or a summary.json records. Throws hdrl::Error
-// naming a key that is unknown, missing or has a value its type does not take, and validates.
+// naming a key that is unknown, missing (unless it has a value_before_key) or has a value its
+// type does not take, and validates.
 Config config_from_json(const nlohmann::json& values);
 // One line per key (name, type, allowed values, meaning), for --help and the docs.
 std::string describe_keys();

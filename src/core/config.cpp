@@ -61,9 +61,12 @@ std::vector<ConfigKey> make_keys() {
        "environment steps before the first training update (the updates wait for a full "
        "minibatch as well); 0 = from the first full minibatch",
        Range{0, 1 << 30}},
-      {"learning_starts_unit", &Config::learning_starts_unit,
+      {"learning_starts_unit",
+       &Config::learning_starts_unit,
        "unit of learning_starts: steps, or episodes (no update until that many episodes have "
-       "ended, the same warm-up in episodes at every episode length)"},
+       "ended, the same warm-up in episodes at every episode length)",
+       {},
+       "steps"},
       {"train_every", &Config::train_every, "environment steps between training updates",
        Range{1, 1 << 20}},
       {"gradient_steps", &Config::gradient_steps,
@@ -439,8 +442,13 @@ Config config_from_json(const nlohmann::json& values) {
   Config config;
   for (const auto& key : config_keys()) {
     const std::string name(key.name);
-    if (!values.contains(name)) throw Error(fmt::format("the recorded config lacks key '{}'", name));
-    set_key(config, name, assignment_text(values[name]));
+    if (values.contains(name)) {
+      set_key(config, name, assignment_text(values[name]));
+    } else if (!key.value_before_key.empty()) {
+      set_key(config, name, key.value_before_key);
+    } else {
+      throw Error(fmt::format("the recorded config lacks key '{}'", name));
+    }
   }
   for (const auto& item : values.items()) {
     const std::string& name = item.key();

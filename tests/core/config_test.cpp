@@ -199,5 +199,20 @@ TEST(Config, RecordsEveryKeyInJson) {
   EXPECT_EQ(json.at("resample"), "episode");
 }
 
+TEST(Config, ReadsARecordedConfigWithoutALaterKeyAsTheBuildsBeforeItRan) {
+  Config episodes;
+  set_key(episodes, "learning_starts_unit", "episodes");
+  nlohmann::json recorded = to_json(episodes);
+  recorded.erase("learning_starts_unit");
+  EXPECT_EQ(config_from_json(recorded).learning_starts_unit, CountUnit::steps);
+}
+
+TEST(Config, RejectsARecordedConfigWithoutAKeyThatEveryRecordHolds) {
+  nlohmann::json recorded = to_json(Config{});
+  recorded.erase("gamma");
+  EXPECT_THAT(error_of([&] { config_from_json(recorded); }),
+              HasSubstr("the recorded config lacks key 'gamma'"));
+}
+
 }  // namespace
 }  // namespace hdrl
