@@ -1,11 +1,13 @@
 #include "hdrl/config.hpp"
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "../support/error_of.hpp"
 #include "../support/test_names.hpp"
@@ -205,6 +207,22 @@ TEST(Config, ReadsARecordedConfigWithoutALaterKeyAsTheBuildsBeforeItRan) {
   nlohmann::json recorded = to_json(episodes);
   recorded.erase("learning_starts_unit");
   EXPECT_EQ(config_from_json(recorded).learning_starts_unit, CountUnit::steps);
+}
+
+// The keys of the first checkpoints' configs. A key added since must say what a record without it
+// meant, or every older checkpoint stops resuming.
+TEST(Config, GivesEveryKeyAddedSinceTheFirstCheckpointsTheValueItsAbsenceMeant) {
+  const std::string first_keys =
+      " dim ensemble_size prior_scale prior_unit mask_prob model_init bias_phase resample"
+      " learning_rate gamma batch_size learning_starts train_every gradient_steps target_sync"
+      " target_sync_unit replay_capacity epsilon_start epsilon_decay epsilon_min obs_scale"
+      " hidden_sizes max_grad_norm threads pre_encode batch_encode mask_draw stacked ";
+  for (const auto& key : config_keys()) {
+    if (first_keys.find(fmt::format(" {} ", key.name)) != std::string::npos) continue;
+    EXPECT_FALSE(key.value_before_key.empty()) << key.name;
+    Config config;
+    EXPECT_NO_THROW(set_key(config, key.name, key.value_before_key)) << key.name;
+  }
 }
 
 TEST(Config, RejectsARecordedConfigWithoutAKeyThatEveryRecordHolds) {
