@@ -14,7 +14,8 @@ namespace {
 constexpr AlgorithmFamily kEncoderAlgorithms = AlgorithmFamily::hdc;
 // The prior is the ensembles' alone.
 const std::vector<std::string_view> kEnsembles{"tqhd", "bqhd"};
-// Chain's warm-up and discount were tuned for BQHD; the others keep those their rows ran with.
+// Chain's kernel width, warm-up and discount were tuned for BQHD; the others keep those their rows
+// ran with.
 const std::vector<std::string_view> kBqhd{"bqhd"};
 const std::vector<std::string_view> kQhdAndTqhd{"qhd", "tqhd"};
 
@@ -56,8 +57,14 @@ const TaskDefault kChainScale{
     "obs_scale=0.05",
     "states d apart are exp(-d / 800) alike, so a prior leans the same way along the whole chain "
     "and what is learnt carries along it; 0.1 solved Chain-100 in none of three probes "
-    "(docs/REPRODUCTION.md, tuning log)",
-    kEncoderAlgorithms};
+    "(docs/REPRODUCTION.md, tuning log); the chain experiment's QHD and TQHD rows ran with it",
+    kQhdAndTqhd};
+const TaskDefault kChainBqhdScale{
+    "obs_scale=0.07",
+    "states d apart are exp(-d / 408) alike: with the warm-up and discount below, Chain-100 in "
+    "106.4 episodes on average against BDQN's 108.5 (0.05: 107.8), the largest smallest lead over "
+    "BDQN's mean of the fourth round (docs/REPRODUCTION.md, tuning log)",
+    kBqhd};
 const TaskDefault kChainStep{
     "learning_rate=0.02",
     "with a kernel this wide a minibatch's 32 states are nearly one, and its summed increments "
@@ -126,8 +133,8 @@ const std::map<std::string_view, std::vector<TaskDefault>>& table() {
       {"Acrobot-v1", {kAcrobotScale}},
       {"Acrobot-sparse", {kAcrobotScale, kAcrobotPriorUnit, kAcrobotPrior}},
       {"Chain-N",
-       {kChainScale, kChainStep, kChainWarmUp, kChainBqhdWarmUp, kChainBqhdWarmUpUnit,
-        kChainBqhdDiscount, kChainPrior}},
+       {kChainScale, kChainBqhdScale, kChainStep, kChainWarmUp, kChainBqhdWarmUp,
+        kChainBqhdWarmUpUnit, kChainBqhdDiscount, kChainPrior}},
       {"DeepSea-N", {kDeepSeaScale, kDeepSeaStep, kDeepSeaPrior, kDeepSeaEnsembleSize}},
   };
   return defaults;

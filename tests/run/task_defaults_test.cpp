@@ -32,7 +32,7 @@ TEST(TaskDefaults, HoldForEveryLengthOfTheChain) {
   for (const char* env : {"Chain-10", "Chain-37", "Chain-100"}) {
     Config config = preset_for("bqhd");
     apply_task_defaults(config, env, "bqhd");
-    EXPECT_EQ(config.obs_scale, (std::vector<double>{0.05})) << env;
+    EXPECT_EQ(config.obs_scale, (std::vector<double>{0.07})) << env;
     EXPECT_EQ(config.learning_starts, 20) << env;
     EXPECT_EQ(config.learning_starts_unit, CountUnit::episodes) << env;
     EXPECT_EQ(config.gamma, 0.999) << env;
