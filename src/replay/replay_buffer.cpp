@@ -61,7 +61,7 @@ int ReplayBuffer::add(std::span<const float> state, int action, double reward,
   }
   settle_newest_next_state(state);
   const auto slot = static_cast<std::size_t>(next_);
-  states_.row(next_) = Eigen::Map<const Eigen::RowVectorXf>(state.data(), observation_size_);
+  states_.set(next_, state);
   pending_next_state_ = Eigen::Map<const Eigen::RowVectorXf>(next_state.data(), observation_size_);
   actions_[slot] = static_cast<std::uint16_t>(action);
   rewards_[slot] = static_cast<float>(reward);
@@ -81,13 +81,31 @@ void ReplayBuffer::keep_next_state(int slot, const Eigen::RowVectorXf& next_stat
                                    std::span<const float> following_state) {
   const bool apart = !same_bits(following_state, next_state);
   next_state_apart_[static_cast<std::size_t>(slot)] = apart;
-  if (apart) next_states_apart_.row(slot) = next_state;
+  if (apart) {
+    next_states_apart_.set(
+        slot,
+        std::span<const float>(next_state.data(), static_cast<std::size_t>(next_state.size())));
+  }
 }
 
-Eigen::Ref<const Eigen::RowVectorXf> ReplayBuffer::next_state(int slot) const {
-  if (slot == newest_slot()) return pending_next_state_;
-  if (next_state_apart_[static_cast<std::size_t>(slot)]) return next_states_apart_.row(slot);
-  return states_.row((slot + 1) % capacity_);
+void ReplayBuffer::copy_next_state(int slot, Eigen::Ref<Eigen::RowVectorXf> out) const {
+  if (slot == newest_slot()) {
+    out = pending_next_state_;
+  } else if (next_state_apart_[static_cast<std::size_t>(slot)]) {
+    next_states_apart_.copy_row(slot, out);
+  } else {
+    states_.copy_row((slot + 1) % capacity_, out);
+  }
+}
+
+float ReplayBuffer::next_state_at(int slot, int column) const {
+  if (slot == newest_slot()) return pending_next_state_(column);
+  if (next_state_apart_[static_cast<std::size_t>(slot)]) return next_states_apart_.at(slot, column);
+  return states_.at((slot + 1) % capacity_, column);
+}
+
+std::size_t ReplayBuffer::observation_bytes() const {
+  return states_.bytes() + next_states_apart_.bytes();
 }
 
 void ReplayBuffer::draw_mask(Pcg64& mask_rng, std::size_t slot) {
@@ -134,8 +152,8 @@ void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
     const int index = sampled_[static_cast<std::size_t>(b)];
     const auto slot = static_cast<std::size_t>(index);
     const auto row = static_cast<std::size_t>(b);
-    out.states.row(b) = states_.row(index);
-    out.next_states.row(b) = next_state(index);
+    states_.copy_row(index, out.states.row(b));
+    copy_next_state(index, out.next_states.row(b));
     out.actions[row] = actions_[slot];
     out.rewards[row] = rewards_[slot];
     out.terminated[row] = terminated_[slot];
@@ -159,10 +177,12 @@ void ReplayBuffer::save(ByteWriter& out) const {
   out.put(size_);
   const auto stored = static_cast<std::size_t>(size_);
   const auto values = stored * static_cast<std::size_t>(observation_size_);
-  out.put_array(std::span<const float>(states_.data(), values));
   const auto width = static_cast<std::size_t>(observation_size_);
   out.put_array_of<float>(values, [this, width](std::size_t i) {
-    return next_state(static_cast<int>(i / width))(static_cast<Eigen::Index>(i % width));
+    return states_.at(static_cast<int>(i / width), static_cast<int>(i % width));
+  });
+  out.put_array_of<float>(values, [this, width](std::size_t i) {
+    return next_state_at(static_cast<int>(i / width), static_cast<int>(i % width));
   });
   // Actions as int and masks a byte per bit, as the format has them since before the buffer
   // stored them narrower.
@@ -192,12 +212,18 @@ void ReplayBuffer::load(ByteReader& in) {
   size_ = size;
   const auto stored = static_cast<std::size_t>(size);
   const auto values = stored * static_cast<std::size_t>(observation_size_);
-  in.get_array_into(std::span<float>(states_.data(), values), "replay states");
+  const auto width = static_cast<std::size_t>(observation_size_);
+  Eigen::RowVectorXf read(observation_size_);
+  in.get_array_of<float>(values, "replay states", [&](std::size_t i, float value) {
+    read(static_cast<Eigen::Index>(i % width)) = value;
+    if (i % width == width - 1) {
+      states_.set(static_cast<int>(i / width), std::span<const float>(read.data(), width));
+    }
+  });
   // Each s' kept as add() keeps it: the newest's aside, the others apart unless they are the
   // next slot's s. The states are in already.
-  const auto width = static_cast<std::size_t>(observation_size_);
   const int newest = newest_slot();
-  Eigen::RowVectorXf read(observation_size_);
+  Eigen::RowVectorXf following(observation_size_);
   in.get_array_of<float>(values, "replay next states", [&](std::size_t i, float value) {
     read(static_cast<Eigen::Index>(i % width)) = value;
     if (i % width != width - 1) return;
@@ -206,8 +232,8 @@ void ReplayBuffer::load(ByteReader& in) {
       pending_next_state_ = read;
       return;
     }
-    const int following = (slot + 1) % capacity_;
-    keep_next_state(slot, read, std::span<const float>(states_.row(following).data(), width));
+    states_.copy_row((slot + 1) % capacity_, following);
+    keep_next_state(slot, read, std::span<const float>(following.data(), width));
   });
   in.get_array_of<int>(stored, "replay actions", [this, &in](std::size_t i, int action) {
     if (action < 0 || action > kMaxAction) {

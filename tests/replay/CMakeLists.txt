@@ -1,2 +1,3 @@
 hdrl_test(replay_buffer_test replay_buffer_test.cpp)
+hdrl_test(observation_rows_test observation_rows_test.cpp)
 hdrl_test(feature_store_test feature_store_test.cpp)

@@ -362,5 +362,42 @@ TEST(ReplayBuffer, RejectsSamplingWhenEmpty) {
               ThrowsMessage<Error>(HasSubstr("empty replay buffer")));
 }
 
+// DeepSea-50's observations: a one-hot of 2500 cells, an episode of 50 steps.
+TEST(ReplayBuffer, KeepsOneHotObservationsInAFractionOfTheirDenseSizeAndReturnsThemAsAdded) {
+  constexpr int kCells = 2500;
+  constexpr int kCapacity = 1000;
+  ReplayBuffer buffer(kCapacity, kCells, 1, 1.0);
+  Pcg64 mask_rng(0);
+  const auto cell = [](int step) {
+    std::vector<float> one_hot(kCells, 0.0F);
+    one_hot[static_cast<std::size_t>((step * 53) % kCells)] = 1.0F;
+    return one_hot;
+  };
+  for (int step = 0; step < 3 * kCapacity; ++step) {
+    const bool episode_ends = step % 50 == 49;
+    buffer.add(cell(step), step % 2, 0.0, episode_ends ? cell(step + 7) : cell(step + 1),
+               episode_ends, mask_rng);
+  }
+  EXPECT_LT(buffer.observation_bytes(), kCapacity * kCells * sizeof(float) / 100);
+
+  ByteWriter out;
+  buffer.save(out);
+  ReplayBuffer loaded(kCapacity, kCells, 1, 1.0);
+  ByteReader in(out.bytes(), "test");
+  loaded.load(in);
+  for (const ReplayBuffer* stored : {&buffer, &loaded}) {
+    const Minibatch batch = sample_of(*stored, 64, 3);
+    for (int b = 0; b < 64; ++b) {
+      const int step = 2 * kCapacity + batch.slots[static_cast<std::size_t>(b)];
+      const bool episode_ends = step % 50 == 49;
+      const auto state = cell(step);
+      const auto next_state = episode_ends ? cell(step + 7) : cell(step + 1);
+      EXPECT_EQ(batch.states.row(b), Eigen::Map<const Eigen::RowVectorXf>(state.data(), kCells));
+      EXPECT_EQ(batch.next_states.row(b),
+                Eigen::Map<const Eigen::RowVectorXf>(next_state.data(), kCells));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hdrl

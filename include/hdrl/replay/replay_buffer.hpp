@@ -2,8 +2,9 @@
 
 // Experience replay with bootstrap masks (docs/method.md §4). It stores raw observations, never
 // hypervectors, and what a transition needs and no more: a 16-bit action, one bit per mask
-// entry, and each observation once where it can, so memory stays small (FeatureStore keeps
-// hypervectors beside it when asked to). Within an episode a transition's s' is the next one's s,
+// entry, each observation once where it can, and a one-hot observation as its one entry
+// (ObservationRows), so memory stays small (FeatureStore keeps hypervectors beside it when asked
+// to). Within an episode a transition's s' is the next one's s,
 // so an s' is kept apart only where the next transition starts elsewhere (an episode's end):
 // the buffer sees that by comparing the two bit for bit, and sampling returns what was added.
 // By default every stored transition gets its own Bernoulli(p) mask over the k sub-models, drawn
@@ -15,6 +16,7 @@
 
 #include "hdrl/choices.hpp"
 #include "hdrl/hdc/types.hpp"
+#include "hdrl/replay/observation_rows.hpp"
 #include "hdrl/rng.hpp"
 #include "hdrl/serialization.hpp"
 
@@ -54,6 +56,8 @@ class ReplayBuffer {
   bool masks_all_ones() const { return mask_prob_ >= 1.0; }
   // Transition i's mask (0 <= i < size(), in storage order), for inspection.
   std::vector<std::uint8_t> mask(int i) const;
+  // The bytes that the observations' storage holds.
+  std::size_t observation_bytes() const;
 
   // The stored transitions, their masks and where the next one goes. load() requires the
   // capacity, observation size and member count this buffer was made with.
@@ -78,7 +82,8 @@ class ReplayBuffer {
   // Slot's s' is stored apart unless it is, bit for bit, the following slot's s.
   void keep_next_state(int slot, const Eigen::RowVectorXf& next_state,
                        std::span<const float> following_state);
-  Eigen::Ref<const Eigen::RowVectorXf> next_state(int slot) const;
+  void copy_next_state(int slot, Eigen::Ref<Eigen::RowVectorXf> out) const;
+  float next_state_at(int slot, int column) const;
 
   int capacity_;
   int observation_size_;
@@ -87,10 +92,10 @@ class ReplayBuffer {
   MaskDraw mask_draw_;
   int next_ = 0;
   int size_ = 0;
-  RowMatrix states_;
+  ObservationRows states_;
   // Row `slot` holds that slot's s' when next_state_apart_[slot]. Its pages are touched only
   // where an episode ends, so a task of long episodes pays little for it.
-  RowMatrix next_states_apart_;
+  ObservationRows next_states_apart_;
   std::vector<bool> next_state_apart_;
   Eigen::RowVectorXf pending_next_state_;  // the newest transition's next state
   std::vector<std::uint16_t> actions_;

@@ -1,0 +1,42 @@
+#pragma once
+
+// A replay buffer's observations, one row a slot. While every row is one-hot (at most one entry
+// whose bits are not those of +0, as DeepSea's cells are), a row is kept as that entry's column
+// and value: 8 bytes instead of 4 n, a few megabytes where DeepSea-50's 2500-entry rows would
+// take a gigabyte. The first row that is not one-hot turns the store dense for good, copying
+// what it held. Either way a row reads back bit for bit as it was set.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "hdrl/hdc/types.hpp"
+
+namespace hdrl {
+
+class ObservationRows {
+ public:
+  ObservationRows(int rows, int width);
+
+  void set(int row, std::span<const float> values);
+  void copy_row(int row, Eigen::Ref<Eigen::RowVectorXf> out) const;
+  float at(int row, int column) const;
+
+  bool dense() const { return dense_; }
+  // The bytes that the rows' storage holds (dense: as allocated, though only the pages of rows
+  // set are touched).
+  std::size_t bytes() const;
+
+ private:
+  void become_dense();
+
+  int rows_;
+  int width_;
+  bool dense_ = false;
+  std::vector<std::int32_t> hot_column_;  // per row; negative: every entry is +0, or never set
+  std::vector<float> hot_value_;
+  RowMatrix dense_rows_;  // rows x width, once dense
+};
+
+}  // namespace hdrl

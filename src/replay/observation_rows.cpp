@@ -1,0 +1,78 @@
+#include "hdrl/replay/observation_rows.hpp"
+
+#include <bit>
+
+namespace hdrl {
+namespace {
+
+constexpr std::int32_t kNoHotColumn = -1;  // a row set to all +0
+constexpr std::int32_t kUnset = -2;
+
+bool is_plus_zero(float value) { return std::bit_cast<std::uint32_t>(value) == 0; }
+
+}  // namespace
+
+ObservationRows::ObservationRows(int rows, int width)
+    : rows_(rows),
+      width_(width),
+      hot_column_(static_cast<std::size_t>(rows), kUnset),
+      hot_value_(static_cast<std::size_t>(rows), 0.0F) {}
+
+void ObservationRows::set(int row, std::span<const float> values) {
+  if (!dense_) {
+    std::int32_t hot = kNoHotColumn;
+    bool one_hot = true;
+    for (std::size_t column = 0; column < values.size() && one_hot; ++column) {
+      if (is_plus_zero(values[column])) continue;
+      one_hot = hot == kNoHotColumn;
+      hot = static_cast<std::int32_t>(column);
+    }
+    if (one_hot) {
+      const auto slot = static_cast<std::size_t>(row);
+      hot_column_[slot] = hot;
+      hot_value_[slot] = hot == kNoHotColumn ? 0.0F : values[static_cast<std::size_t>(hot)];
+      return;
+    }
+    become_dense();
+  }
+  dense_rows_.row(row) = Eigen::Map<const Eigen::RowVectorXf>(values.data(), width_);
+}
+
+// Only the rows set so far are written: the others' pages stay untouched until a row is set
+// there, so that storage a buffer never fills (an s' kept apart only at an episode's end) costs
+// no memory.
+void ObservationRows::become_dense() {
+  dense_rows_.resize(rows_, width_);
+  for (int row = 0; row < rows_; ++row) {
+    const std::int32_t hot = hot_column_[static_cast<std::size_t>(row)];
+    if (hot == kUnset) continue;
+    dense_rows_.row(row).setZero();
+    if (hot != kNoHotColumn) dense_rows_(row, hot) = hot_value_[static_cast<std::size_t>(row)];
+  }
+  hot_column_ = {};
+  hot_value_ = {};
+  dense_ = true;
+}
+
+void ObservationRows::copy_row(int row, Eigen::Ref<Eigen::RowVectorXf> out) const {
+  if (dense_) {
+    out = dense_rows_.row(row);
+    return;
+  }
+  out.setZero();
+  const auto slot = static_cast<std::size_t>(row);
+  if (hot_column_[slot] >= 0) out(hot_column_[slot]) = hot_value_[slot];
+}
+
+float ObservationRows::at(int row, int column) const {
+  if (dense_) return dense_rows_(row, column);
+  const auto slot = static_cast<std::size_t>(row);
+  return hot_column_[slot] == column ? hot_value_[slot] : 0.0F;
+}
+
+std::size_t ObservationRows::bytes() const {
+  if (dense_) return static_cast<std::size_t>(dense_rows_.size()) * sizeof(float);
+  return hot_column_.size() * (sizeof(std::int32_t) + sizeof(float));
+}
+
+}  // namespace hdrl
