@@ -26,6 +26,11 @@ namespace hdrl {
 static_assert(std::endian::native == std::endian::little,
               "checkpoints are little-endian, as every supported target is");
 
+// The layout's version, which a checkpoint file records. 1: every stored observation as its n
+// values. 2: a replay buffer whose observations are all one-hot stores each as its one entry.
+// A reader reads every version up to its own.
+inline constexpr std::uint32_t kFormatVersion = 2;
+
 template <typename T>
 concept Number = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
 
@@ -99,9 +104,13 @@ class ByteWriter {
 
 class ByteReader {
  public:
-  // `source` names what is read in messages, e.g. the checkpoint's path.
-  ByteReader(std::string_view bytes, std::string source)
-      : bytes_(bytes), source_(std::move(source)) {}
+  // `source` names what is read in messages, e.g. the checkpoint's path; `format_version` is
+  // the layout the bytes were written in.
+  ByteReader(std::string_view bytes, std::string source,
+             std::uint32_t format_version = kFormatVersion)
+      : bytes_(bytes), source_(std::move(source)), format_version_(format_version) {}
+
+  std::uint32_t format_version() const { return format_version_; }
 
   template <Number T>
   T get(std::string_view field) {
@@ -174,6 +183,7 @@ class ByteReader {
   std::string_view bytes_;
   std::size_t position_ = 0;
   std::string source_;
+  std::uint32_t format_version_;
 };
 
 }  // namespace hdrl

@@ -12,6 +12,16 @@ bool is_plus_zero(float value) { return std::bit_cast<std::uint32_t>(value) == 0
 
 }  // namespace
 
+std::optional<OneHotEntry> one_hot_entry(std::span<const float> values) {
+  OneHotEntry entry{kNoHotColumn, 0.0F};
+  for (std::size_t column = 0; column < values.size(); ++column) {
+    if (is_plus_zero(values[column])) continue;
+    if (entry.column != kNoHotColumn) return std::nullopt;
+    entry = {static_cast<std::int32_t>(column), values[column]};
+  }
+  return entry;
+}
+
 ObservationRows::ObservationRows(int rows, int width)
     : rows_(rows),
       width_(width),
@@ -20,20 +30,13 @@ ObservationRows::ObservationRows(int rows, int width)
 
 void ObservationRows::set(int row, std::span<const float> values) {
   if (!dense_) {
-    std::int32_t hot = kNoHotColumn;
-    bool one_hot = true;
-    for (std::size_t column = 0; column < values.size() && one_hot; ++column) {
-      if (is_plus_zero(values[column])) continue;
-      one_hot = hot == kNoHotColumn;
-      hot = static_cast<std::int32_t>(column);
-    }
-    if (one_hot) {
+    if (const auto hot = one_hot_entry(values)) {
       const auto slot = static_cast<std::size_t>(row);
-      hot_column_[slot] = hot;
-      hot_value_[slot] = hot == kNoHotColumn ? 0.0F : values[static_cast<std::size_t>(hot)];
+      hot_column_[slot] = hot->column;
+      hot_value_[slot] = hot->value;
       return;
     }
-    become_dense();
+    make_dense();
   }
   dense_rows_.row(row) = Eigen::Map<const Eigen::RowVectorXf>(values.data(), width_);
 }
@@ -41,7 +44,8 @@ void ObservationRows::set(int row, std::span<const float> values) {
 // Only the rows set so far are written: the others' pages stay untouched until a row is set
 // there, so that storage a buffer never fills (an s' kept apart only at an episode's end) costs
 // no memory.
-void ObservationRows::become_dense() {
+void ObservationRows::make_dense() {
+  if (dense_) return;
   dense_rows_.resize(rows_, width_);
   for (int row = 0; row < rows_; ++row) {
     const std::int32_t hot = hot_column_[static_cast<std::size_t>(row)];
@@ -62,6 +66,11 @@ void ObservationRows::copy_row(int row, Eigen::Ref<Eigen::RowVectorXf> out) cons
   out.setZero();
   const auto slot = static_cast<std::size_t>(row);
   if (hot_column_[slot] >= 0) out(hot_column_[slot]) = hot_value_[slot];
+}
+
+OneHotEntry ObservationRows::entry(int row) const {
+  const auto slot = static_cast<std::size_t>(row);
+  return {hot_column_[slot], hot_value_[slot]};
 }
 
 float ObservationRows::at(int row, int column) const {

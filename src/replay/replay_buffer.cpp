@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <bit>
+#include <optional>
+#include <string_view>
+#include <vector>
 
 #include "hdrl/error.hpp"
 
@@ -24,9 +27,54 @@ int checked_capacity(int capacity, int observation_size, int members) {
 
 // Bit for bit, so that -0 and 0 differ and a NaN equals itself: the s' that sampling returns is
 // exactly the one added.
-bool same_bits(std::span<const float> left, const Eigen::Ref<const Eigen::RowVectorXf>& right) {
-  return std::equal(left.begin(), left.end(), right.data(), [](float a, float b) {
+bool same_bits(std::span<const float> left, std::span<const float> right) {
+  return std::equal(left.begin(), left.end(), right.begin(), [](float a, float b) {
     return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
+  });
+}
+
+// `rows` observations, one-hot ones as their entries (format 2), the others as all their values.
+template <class EntryOf, class ValueAt>
+void put_observations(ByteWriter& out, std::size_t rows, int width, bool one_hot, EntryOf entry_of,
+                      ValueAt value_at) {
+  out.put_bool(one_hot);
+  if (one_hot) {
+    out.put_array_of<std::int32_t>(rows, [&](std::size_t row) { return entry_of(row).column; });
+    out.put_array_of<float>(rows, [&](std::size_t row) { return entry_of(row).value; });
+    return;
+  }
+  const auto w = static_cast<std::size_t>(width);
+  out.put_array_of<float>(rows * w, [&](std::size_t i) { return value_at(i / w, i % w); });
+}
+
+// What put_observations wrote (format 1: all values, with no flag in front): on_layout(one_hot)
+// first, then each row handed to on_row(row, values) in turn.
+template <class OnLayout, class OnRow>
+void get_observations(ByteReader& in, std::size_t rows, int width, std::string_view field,
+                      OnLayout on_layout, OnRow on_row) {
+  const bool one_hot = in.format_version() >= 2 && in.get_bool(field);
+  on_layout(one_hot);
+  const auto w = static_cast<std::size_t>(width);
+  Eigen::RowVectorXf read = Eigen::RowVectorXf::Zero(width);
+  const std::span<const float> values(read.data(), w);
+  if (!one_hot) {
+    in.get_array_of<float>(rows * w, field, [&](std::size_t i, float value) {
+      read(static_cast<Eigen::Index>(i % w)) = value;
+      if (i % w == w - 1) on_row(i / w, values);
+    });
+    return;
+  }
+  std::vector<std::int32_t> columns(rows);
+  in.get_array_into(std::span<std::int32_t>(columns), field);
+  in.get_array_of<float>(rows, field, [&](std::size_t row, float value) {
+    const std::int32_t column = columns[row];
+    if (column < -1 || column >= width) {
+      in.fail(fmt::format("{}: a one-hot entry's column is {}, outside -1 to {}", field, column,
+                          width - 1));
+    }
+    if (column >= 0) read(column) = value;
+    on_row(row, values);
+    if (column >= 0) read(column) = 0.0F;
   });
 }
 
@@ -74,18 +122,14 @@ int ReplayBuffer::add(std::span<const float> state, int action, double reward,
 
 void ReplayBuffer::settle_newest_next_state(std::span<const float> next_transitions_state) {
   if (size_ == 0) return;
-  keep_next_state(newest_slot(), pending_next_state_, next_transitions_state);
+  keep_next_state(newest_slot(), pending_next_state(), next_transitions_state);
 }
 
-void ReplayBuffer::keep_next_state(int slot, const Eigen::RowVectorXf& next_state,
+void ReplayBuffer::keep_next_state(int slot, std::span<const float> next_state,
                                    std::span<const float> following_state) {
   const bool apart = !same_bits(following_state, next_state);
   next_state_apart_[static_cast<std::size_t>(slot)] = apart;
-  if (apart) {
-    next_states_apart_.set(
-        slot,
-        std::span<const float>(next_state.data(), static_cast<std::size_t>(next_state.size())));
-  }
+  if (apart) next_states_apart_.set(slot, next_state);
 }
 
 void ReplayBuffer::copy_next_state(int slot, Eigen::Ref<Eigen::RowVectorXf> out) const {
@@ -176,14 +220,29 @@ void ReplayBuffer::save(ByteWriter& out) const {
   out.put(next_);
   out.put(size_);
   const auto stored = static_cast<std::size_t>(size_);
-  const auto values = stored * static_cast<std::size_t>(observation_size_);
-  const auto width = static_cast<std::size_t>(observation_size_);
-  out.put_array_of<float>(values, [this, width](std::size_t i) {
-    return states_.at(static_cast<int>(i / width), static_cast<int>(i % width));
-  });
-  out.put_array_of<float>(values, [this, width](std::size_t i) {
-    return next_state_at(static_cast<int>(i / width), static_cast<int>(i % width));
-  });
+  const auto row_of = [](std::size_t row) { return static_cast<int>(row); };
+  const auto column_of = [](std::size_t column) { return static_cast<int>(column); };
+  put_observations(
+      out, stored, observation_size_, !states_.dense(),
+      [&](std::size_t row) { return states_.entry(row_of(row)); },
+      [&](std::size_t row, std::size_t column) {
+        return states_.at(row_of(row), column_of(column));
+      });
+  // Every s' is one-hot where both stores are and the newest, kept aside, is too.
+  const std::optional<OneHotEntry> newest_entry = one_hot_entry(pending_next_state());
+  const int newest = newest_slot();
+  const auto next_entry = [&](std::size_t row) {
+    const int slot = row_of(row);
+    if (slot == newest) return *newest_entry;
+    if (next_state_apart_[row]) return next_states_apart_.entry(slot);
+    return states_.entry((slot + 1) % capacity_);
+  };
+  out.put_bool(next_states_apart_.dense());
+  put_observations(out, stored, observation_size_,
+                   !states_.dense() && !next_states_apart_.dense() && newest_entry.has_value(),
+                   next_entry, [&](std::size_t row, std::size_t column) {
+                     return next_state_at(row_of(row), column_of(column));
+                   });
   // Actions as int and masks a byte per bit, as the format has them since before the buffer
   // stored them narrower.
   out.put_array_of<int>(stored, [this](std::size_t i) { return int{actions_[i]}; });
@@ -211,30 +270,35 @@ void ReplayBuffer::load(ByteReader& in) {
   next_ = next;
   size_ = size;
   const auto stored = static_cast<std::size_t>(size);
-  const auto values = stored * static_cast<std::size_t>(observation_size_);
-  const auto width = static_cast<std::size_t>(observation_size_);
-  Eigen::RowVectorXf read(observation_size_);
-  in.get_array_of<float>(values, "replay states", [&](std::size_t i, float value) {
-    read(static_cast<Eigen::Index>(i % width)) = value;
-    if (i % width == width - 1) {
-      states_.set(static_cast<int>(i / width), std::span<const float>(read.data(), width));
-    }
-  });
+  const bool has_layouts = in.format_version() >= 2;
+  get_observations(
+      in, stored, observation_size_, "replay states",
+      [&](bool one_hot) {
+        if (has_layouts && !one_hot) states_.make_dense();
+      },
+      [this](std::size_t row, std::span<const float> values) {
+        states_.set(static_cast<int>(row), values);
+      });
   // Each s' kept as add() keeps it: the newest's aside, the others apart unless they are the
   // next slot's s. The states are in already.
   const int newest = newest_slot();
   Eigen::RowVectorXf following(observation_size_);
-  in.get_array_of<float>(values, "replay next states", [&](std::size_t i, float value) {
-    read(static_cast<Eigen::Index>(i % width)) = value;
-    if (i % width != width - 1) return;
-    const int slot = static_cast<int>(i / width);
-    if (slot == newest) {
-      pending_next_state_ = read;
-      return;
-    }
-    states_.copy_row((slot + 1) % capacity_, following);
-    keep_next_state(slot, read, std::span<const float>(following.data(), width));
-  });
+  const std::span<const float> following_values(following.data(), following.size());
+  if (has_layouts && in.get_bool("replay layout of next states apart")) {
+    next_states_apart_.make_dense();
+  }
+  get_observations(
+      in, stored, observation_size_, "replay next states", [](bool /*one_hot*/) {},
+      [&](std::size_t row, std::span<const float> values) {
+        const int slot = static_cast<int>(row);
+        if (slot == newest) {
+          pending_next_state_ =
+              Eigen::Map<const Eigen::RowVectorXf>(values.data(), observation_size_);
+          return;
+        }
+        states_.copy_row((slot + 1) % capacity_, following);
+        keep_next_state(slot, values, following_values);
+      });
   in.get_array_of<int>(stored, "replay actions", [this, &in](std::size_t i, int action) {
     if (action < 0 || action > kMaxAction) {
       in.fail(fmt::format("a replay action is {}, outside 0 to {}", action, kMaxAction));

@@ -165,8 +165,8 @@ CheckpointContents parse_checkpoint(std::string_view bytes, const std::string& s
   }
   ByteReader prefix(bytes.substr(kMagic.size(), kPrefixSize - kMagic.size()), source);
   const auto version = prefix.get<std::uint32_t>("format version");
-  if (version != kCheckpointFormatVersion) {
-    fail(fmt::format("has format version {}; this build reads version {}", version,
+  if (version < 1 || version > kCheckpointFormatVersion) {
+    fail(fmt::format("has format version {}; this build reads versions 1 to {}", version,
                      kCheckpointFormatVersion));
   }
   const auto header_size = prefix.get<std::uint64_t>("header size");
@@ -181,7 +181,8 @@ CheckpointContents parse_checkpoint(std::string_view bytes, const std::string& s
   const std::string_view body = bytes.substr(kPrefixSize + header_size);
   if (crc32_of(header, body) != crc) fail("is corrupt (its checksum does not match its contents)");
   CheckpointContents contents{.header = nlohmann::json::parse(header, nullptr, false),
-                              .body = std::string(body)};
+                              .body = std::string(body),
+                              .format_version = version};
   if (!contents.header.is_object()) fail("has a header that is not a JSON object");
   return contents;
 }

@@ -68,8 +68,8 @@ void put_generator(ByteWriter& out, Env& env) {
   if (generator != nullptr && generator->has_value()) (*generator)->save(out);
 }
 
-void restore_generator(Env& env, const std::string& bytes, const std::string& source) {
-  ByteReader in(bytes, source);
+void restore_generator(Env& env, const TrainingCheckpoint& checkpoint, const std::string& bytes) {
+  ByteReader in(bytes, checkpoint.source, checkpoint.format_version);
   const bool saved = in.get_bool("generator flag");
   std::optional<Pcg64>* generator = env.generator();
   if (saved != (generator != nullptr)) {
@@ -141,8 +141,9 @@ TrainingCheckpoint parse_training_checkpoint(const CheckpointContents& contents,
   TrainingCheckpoint checkpoint{.source = source,
                                 .run = header["run"],
                                 .finished = header["finished"].get<bool>(),
-                                .build = header["build"].get<std::string>()};
-  ByteReader in(contents.body, source);
+                                .build = header["build"].get<std::string>(),
+                                .format_version = contents.format_version};
+  ByteReader in(contents.body, source, contents.format_version);
   checkpoint.progress = get_progress(in);
   checkpoint.agent = in.get_string("agent state");
   checkpoint.environment = in.get_string("environment generator");
@@ -160,7 +161,7 @@ bool is_resumable_checkpoint(const std::filesystem::path& path) {
 }
 
 void restore_agent(const TrainingCheckpoint& checkpoint, Agent& agent) {
-  ByteReader in(checkpoint.agent, checkpoint.source);
+  ByteReader in(checkpoint.agent, checkpoint.source, checkpoint.format_version);
   agent.load(in);
   in.expect_end();
 }
@@ -168,10 +169,10 @@ void restore_agent(const TrainingCheckpoint& checkpoint, Agent& agent) {
 void restore_environments(const TrainingCheckpoint& checkpoint, std::uint64_t seed, Env& env,
                           Env* evaluation_env) {
   env.reset(seed);
-  restore_generator(env, checkpoint.environment, checkpoint.source);
+  restore_generator(env, checkpoint, checkpoint.environment);
   if (evaluation_env == nullptr || checkpoint.progress.evaluations == 0) return;
   evaluation_env->reset(evaluation_seed(seed));
-  restore_generator(*evaluation_env, checkpoint.evaluation_environment, checkpoint.source);
+  restore_generator(*evaluation_env, checkpoint, checkpoint.evaluation_environment);
 }
 
 }  // namespace hdrl

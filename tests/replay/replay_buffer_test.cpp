@@ -272,7 +272,12 @@ TEST(ReplayBuffer, SavesActionsAsIntsAndMaskBitsAsBytes) {
   for (const char* field : {"capacity", "observation size", "members", "next", "size"}) {
     in.get<int>(field);
   }
-  for (const char* field : {"states", "next states"}) in.get_array<float>(field);
+  // Numbered transitions are not one-hot: their observations are written whole.
+  EXPECT_FALSE(in.get_bool("states one-hot"));
+  in.get_array<float>("states");
+  EXPECT_TRUE(in.get_bool("store of next states apart dense"));
+  EXPECT_FALSE(in.get_bool("next states one-hot"));
+  in.get_array<float>("next states");
   EXPECT_EQ(in.get_array<int>("actions"), (std::vector<int>{0, 1, 2}));
   in.get_array<float>("rewards");
   in.get_array<std::uint8_t>("terminated");
@@ -362,6 +367,47 @@ TEST(ReplayBuffer, RejectsSamplingWhenEmpty) {
               ThrowsMessage<Error>(HasSubstr("empty replay buffer")));
 }
 
+// Format version 1 wrote every observation whole, with no layout flags.
+TEST(ReplayBuffer, LoadsFormatVersionOneWhichWroteEveryObservationWhole) {
+  constexpr int kAdded = 3;
+  const ReplayBuffer saved = filled(/*capacity=*/4, kAdded);
+  ByteWriter version_one;
+  for (const int size : {4, kObservationSize, 1, kAdded, kAdded}) version_one.put(size);
+  std::vector<float> states, next_states, rewards;
+  std::vector<int> actions;
+  std::vector<std::uint8_t> terminated;
+  for (int i = 0; i < kAdded; ++i) {
+    const Numbered transition(i);
+    states.insert(states.end(), transition.state.begin(), transition.state.end());
+    next_states.insert(next_states.end(), transition.next_state.begin(),
+                       transition.next_state.end());
+    actions.push_back(transition.action);
+    rewards.push_back(static_cast<float>(transition.reward));
+    terminated.push_back(transition.terminated ? 1 : 0);
+  }
+  version_one.put_array(std::span<const float>(states));
+  version_one.put_array(std::span<const float>(next_states));
+  version_one.put_array(std::span<const int>(actions));
+  version_one.put_array(std::span<const float>(rewards));
+  version_one.put_array(std::span<const std::uint8_t>(terminated));
+  const std::vector<std::uint8_t> masks(kAdded, 1), episode_mask(1, 1);
+  version_one.put_array(std::span<const std::uint8_t>(masks));
+  version_one.put_array(std::span<const std::uint8_t>(episode_mask));
+  version_one.put_bool(false);
+
+  ReplayBuffer loaded(4, kObservationSize, 1, 1.0);
+  ByteReader in(version_one.bytes(), "test", /*format_version=*/1);
+  loaded.load(in);
+  in.expect_end();
+  const Minibatch expected = sample_of(saved, 20, 4);
+  const Minibatch read = sample_of(loaded, 20, 4);
+  EXPECT_EQ(read.states, expected.states);
+  EXPECT_EQ(read.next_states, expected.next_states);
+  EXPECT_EQ(read.actions, expected.actions);
+  EXPECT_EQ(read.rewards, expected.rewards);
+  EXPECT_EQ(read.terminated, expected.terminated);
+}
+
 // DeepSea-50's observations: a one-hot of 2500 cells, an episode of 50 steps.
 TEST(ReplayBuffer, KeepsOneHotObservationsInAFractionOfTheirDenseSizeAndReturnsThemAsAdded) {
   constexpr int kCells = 2500;
@@ -382,6 +428,7 @@ TEST(ReplayBuffer, KeepsOneHotObservationsInAFractionOfTheirDenseSizeAndReturnsT
 
   ByteWriter out;
   buffer.save(out);
+  EXPECT_LT(out.bytes().size(), kCapacity * kCells * sizeof(float) / 100);
   ReplayBuffer loaded(kCapacity, kCells, 1, 1.0);
   ByteReader in(out.bytes(), "test");
   loaded.load(in);

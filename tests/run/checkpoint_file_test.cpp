@@ -130,7 +130,7 @@ TEST_F(CheckpointFile, NamesAnotherFormatVersion) {
   other[8] = 9;  // the version's low byte
   overwrite_with(other);
   EXPECT_THAT(reading_error(),
-              HasSubstr(fmt::format("has format version 9; this build reads version {}",
+              HasSubstr(fmt::format("has format version 9; this build reads versions 1 to {}",
                                     kCheckpointFormatVersion)));
 }
 

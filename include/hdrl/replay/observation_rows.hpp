@@ -8,12 +8,21 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "hdrl/hdc/types.hpp"
 
 namespace hdrl {
+
+// A one-hot row's entry; column -1: every entry is +0.
+struct OneHotEntry {
+  std::int32_t column;
+  float value;
+};
+// The row's entry if at most one of its entries is not +0, bit for bit.
+std::optional<OneHotEntry> one_hot_entry(std::span<const float> values);
 
 class ObservationRows {
  public:
@@ -24,13 +33,16 @@ class ObservationRows {
   float at(int row, int column) const;
 
   bool dense() const { return dense_; }
+  // Dense from now on, as the first row that is not one-hot makes it (a reloaded buffer keeps the
+  // layout it was saved with).
+  void make_dense();
+  // A row that was set, while the store is not dense.
+  OneHotEntry entry(int row) const;
   // The bytes that the rows' storage holds (dense: as allocated, though only the pages of rows
   // set are touched).
   std::size_t bytes() const;
 
  private:
-  void become_dense();
-
   int rows_;
   int width_;
   bool dense_ = false;

@@ -60,7 +60,8 @@ class ReplayBuffer {
   std::size_t observation_bytes() const;
 
   // The stored transitions, their masks and where the next one goes. load() requires the
-  // capacity, observation size and member count this buffer was made with.
+  // capacity, observation size and member count this buffer was made with, and reads the
+  // layout of the reader's format version.
   void save(ByteWriter& out) const;
   void load(ByteReader& in);
 
@@ -80,8 +81,11 @@ class ReplayBuffer {
   // transition's s; if not, it goes to next_states_apart_.
   void settle_newest_next_state(std::span<const float> next_transitions_state);
   // Slot's s' is stored apart unless it is, bit for bit, the following slot's s.
-  void keep_next_state(int slot, const Eigen::RowVectorXf& next_state,
+  void keep_next_state(int slot, std::span<const float> next_state,
                        std::span<const float> following_state);
+  std::span<const float> pending_next_state() const {
+    return {pending_next_state_.data(), static_cast<std::size_t>(observation_size_)};
+  }
   void copy_next_state(int slot, Eigen::Ref<Eigen::RowVectorXf> out) const;
   float next_state_at(int slot, int column) const;
 
