@@ -22,15 +22,18 @@ std::optional<OneHotEntry> one_hot_entry(std::span<const float> values) {
   return entry;
 }
 
-ObservationRows::ObservationRows(int rows, int width)
-    : rows_(rows),
-      width_(width),
-      hot_column_(static_cast<std::size_t>(rows), kUnset),
-      hot_value_(static_cast<std::size_t>(rows), 0.0F) {}
+ObservationRows::ObservationRows(int rows, int width) : rows_(rows), width_(width) {}
 
+// The layout is chosen at the first row, so that a store that is dense from the start (every task
+// but DeepSea) never touches the one-hot entries' memory.
 void ObservationRows::set(int row, std::span<const float> values) {
   if (!dense_) {
-    if (const auto hot = one_hot_entry(values)) {
+    const auto hot = one_hot_entry(values);
+    if (hot && hot_column_.empty()) {
+      hot_column_.assign(static_cast<std::size_t>(rows_), kUnset);
+      hot_value_.assign(static_cast<std::size_t>(rows_), 0.0F);
+    }
+    if (hot) {
       const auto slot = static_cast<std::size_t>(row);
       hot_column_[slot] = hot->column;
       hot_value_[slot] = hot->value;
@@ -47,11 +50,12 @@ void ObservationRows::set(int row, std::span<const float> values) {
 void ObservationRows::make_dense() {
   if (dense_) return;
   dense_rows_.resize(rows_, width_);
-  for (int row = 0; row < rows_; ++row) {
-    const std::int32_t hot = hot_column_[static_cast<std::size_t>(row)];
+  for (std::size_t row = 0; row < hot_column_.size(); ++row) {
+    const std::int32_t hot = hot_column_[row];
     if (hot == kUnset) continue;
-    dense_rows_.row(row).setZero();
-    if (hot != kNoHotColumn) dense_rows_(row, hot) = hot_value_[static_cast<std::size_t>(row)];
+    const auto index = static_cast<Eigen::Index>(row);
+    dense_rows_.row(index).setZero();
+    if (hot != kNoHotColumn) dense_rows_(index, hot) = hot_value_[row];
   }
   hot_column_ = {};
   hot_value_ = {};

@@ -4,7 +4,8 @@
 // whose bits are not those of +0, as DeepSea's cells are), a row is kept as that entry's column
 // and value: 8 bytes instead of 4 n, a few megabytes where DeepSea-50's 2500-entry rows would
 // take a gigabyte. The first row that is not one-hot turns the store dense for good, copying
-// what it held. Either way a row reads back bit for bit as it was set.
+// what it held; a store whose first row is not one-hot never holds the entries at all. Either
+// way a row reads back bit for bit as it was set.
 
 #include <cstddef>
 #include <cstdint>
