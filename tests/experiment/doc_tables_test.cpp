@@ -20,10 +20,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using ::testing::StartsWith;
 using testing::lines_of;
 using testing::run_command;
 using testing::run_hdrl;
+using ::testing::StartsWith;
 
 // A Markdown table row's cells, without the outer bars.
 std::vector<std::string> cells_of(const std::string& row) {
@@ -38,9 +38,8 @@ std::vector<std::string> cells_of(const std::string& row) {
 class DocTables : public testing::ScratchDirectoryTest {
  protected:
   void run_experiment(const std::string& arguments) {
-    const auto result =
-        run_hdrl(fmt::format("experiment {} --quick --no-plot --out '{}'", arguments,
-                             (dir_ / "experiment").string()));
+    const auto result = run_hdrl(fmt::format("experiment {} --quick --no-plot --out '{}'",
+                                             arguments, (dir_ / "experiment").string()));
     ASSERT_EQ(result.exit_code, 0) << result.output;
   }
 
@@ -171,8 +170,8 @@ TEST_F(DocTables, FirstReachFindsTheFirstWholeWindowAtTheThresholdAndCountsTheBu
   ASSERT_EQ(cells.size(), 7U);
   EXPECT_EQ(cells[4], "20 (140), never");
   EXPECT_EQ(cells[5], "0 of 2 within 100 steps");  // 140 steps is past the budget
-  const auto generous = table(
-      "first_reach.py", fmt::format("--threshold Chain-10=5 --plot '{}'", (dir_ / "reach.png").string()));
+  const auto generous = table("first_reach.py", fmt::format("--threshold Chain-10=5 --plot '{}'",
+                                                            (dir_ / "reach.png").string()));
   ASSERT_EQ(generous.size(), 3U);
   // Without a budget, the seed that never reached it shows its best 20-episode average.
   EXPECT_EQ(cells_of(generous[2])[4], "20 (140), never (best 0)");
