@@ -28,12 +28,11 @@ ObservationRows::ObservationRows(int rows, int width) : rows_(rows), width_(widt
 // but DeepSea) never touches the one-hot entries' memory.
 void ObservationRows::set(int row, std::span<const float> values) {
   if (!dense_) {
-    const auto hot = one_hot_entry(values);
-    if (hot && hot_column_.empty()) {
-      hot_column_.assign(static_cast<std::size_t>(rows_), kUnset);
-      hot_value_.assign(static_cast<std::size_t>(rows_), 0.0F);
-    }
-    if (hot) {
+    if (const auto hot = one_hot_entry(values)) {
+      if (hot_column_.empty()) {
+        hot_column_.assign(static_cast<std::size_t>(rows_), kUnset);
+        hot_value_.assign(static_cast<std::size_t>(rows_), 0.0F);
+      }
       const auto slot = static_cast<std::size_t>(row);
       hot_column_[slot] = hot->column;
       hot_value_[slot] = hot->value;

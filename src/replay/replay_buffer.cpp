@@ -34,26 +34,29 @@ bool same_bits(std::span<const float> left, std::span<const float> right) {
 }
 
 // `rows` observations, one-hot ones as their entries (format 2), the others as all their values.
+// entry_of(row) and value_at(row, column) give them.
 template <class EntryOf, class ValueAt>
 void put_observations(ByteWriter& out, std::size_t rows, int width, bool one_hot, EntryOf entry_of,
                       ValueAt value_at) {
+  const auto row_of = [](std::size_t row) { return static_cast<int>(row); };
   out.put_bool(one_hot);
   if (one_hot) {
-    out.put_array_of<std::int32_t>(rows, [&](std::size_t row) { return entry_of(row).column; });
-    out.put_array_of<float>(rows, [&](std::size_t row) { return entry_of(row).value; });
+    out.put_array_of<std::int32_t>(rows,
+                                   [&](std::size_t row) { return entry_of(row_of(row)).column; });
+    out.put_array_of<float>(rows, [&](std::size_t row) { return entry_of(row_of(row)).value; });
     return;
   }
   const auto w = static_cast<std::size_t>(width);
-  out.put_array_of<float>(rows * w, [&](std::size_t i) { return value_at(i / w, i % w); });
+  out.put_array_of<float>(
+      rows * w, [&](std::size_t i) { return value_at(row_of(i / w), static_cast<int>(i % w)); });
 }
 
-// What put_observations wrote (format 1: all values, with no flag in front): on_layout(one_hot)
-// first, then each row handed to on_row(row, values) in turn.
-template <class OnLayout, class OnRow>
-void get_observations(ByteReader& in, std::size_t rows, int width, std::string_view field,
-                      OnLayout on_layout, OnRow on_row) {
+// What put_observations wrote (format 1: all values, with no flag in front), each row handed to
+// on_row(row, values) in turn; returns whether they were written as one-hot entries.
+template <class OnRow>
+bool get_observations(ByteReader& in, std::size_t rows, int width, std::string_view field,
+                      OnRow on_row) {
   const bool one_hot = in.format_version() >= 2 && in.get_bool(field);
-  on_layout(one_hot);
   const auto w = static_cast<std::size_t>(width);
   Eigen::RowVectorXf read = Eigen::RowVectorXf::Zero(width);
   const std::span<const float> values(read.data(), w);
@@ -62,7 +65,7 @@ void get_observations(ByteReader& in, std::size_t rows, int width, std::string_v
       read(static_cast<Eigen::Index>(i % w)) = value;
       if (i % w == w - 1) on_row(i / w, values);
     });
-    return;
+    return false;
   }
   std::vector<std::int32_t> columns(rows);
   in.get_array_into(std::span<std::int32_t>(columns), field);
@@ -76,6 +79,7 @@ void get_observations(ByteReader& in, std::size_t rows, int width, std::string_v
     on_row(row, values);
     if (column >= 0) read(column) = 0.0F;
   });
+  return true;
 }
 
 }  // namespace
@@ -132,20 +136,18 @@ void ReplayBuffer::keep_next_state(int slot, std::span<const float> next_state,
   if (apart) next_states_apart_.set(slot, next_state);
 }
 
+ReplayBuffer::StoredRow ReplayBuffer::stored_next_state(int slot) const {
+  if (next_state_apart_[static_cast<std::size_t>(slot)]) return {next_states_apart_, slot};
+  return {states_, (slot + 1) % capacity_};
+}
+
 void ReplayBuffer::copy_next_state(int slot, Eigen::Ref<Eigen::RowVectorXf> out) const {
   if (slot == newest_slot()) {
     out = pending_next_state_;
-  } else if (next_state_apart_[static_cast<std::size_t>(slot)]) {
-    next_states_apart_.copy_row(slot, out);
-  } else {
-    states_.copy_row((slot + 1) % capacity_, out);
+    return;
   }
-}
-
-float ReplayBuffer::next_state_at(int slot, int column) const {
-  if (slot == newest_slot()) return pending_next_state_(column);
-  if (next_state_apart_[static_cast<std::size_t>(slot)]) return next_states_apart_.at(slot, column);
-  return states_.at((slot + 1) % capacity_, column);
+  const auto [store, row] = stored_next_state(slot);
+  store.copy_row(row, out);
 }
 
 std::size_t ReplayBuffer::observation_bytes() const {
@@ -220,29 +222,27 @@ void ReplayBuffer::save(ByteWriter& out) const {
   out.put(next_);
   out.put(size_);
   const auto stored = static_cast<std::size_t>(size_);
-  const auto row_of = [](std::size_t row) { return static_cast<int>(row); };
-  const auto column_of = [](std::size_t column) { return static_cast<int>(column); };
   put_observations(
       out, stored, observation_size_, !states_.dense(),
-      [&](std::size_t row) { return states_.entry(row_of(row)); },
-      [&](std::size_t row, std::size_t column) {
-        return states_.at(row_of(row), column_of(column));
-      });
+      [this](int row) { return states_.entry(row); },
+      [this](int row, int column) { return states_.at(row, column); });
   // Every s' is one-hot where both stores are and the newest, kept aside, is too.
   const std::optional<OneHotEntry> newest_entry = one_hot_entry(pending_next_state());
   const int newest = newest_slot();
-  const auto next_entry = [&](std::size_t row) {
-    const int slot = row_of(row);
-    if (slot == newest) return *newest_entry;
-    if (next_state_apart_[row]) return next_states_apart_.entry(slot);
-    return states_.entry((slot + 1) % capacity_);
-  };
   out.put_bool(next_states_apart_.dense());
-  put_observations(out, stored, observation_size_,
-                   !states_.dense() && !next_states_apart_.dense() && newest_entry.has_value(),
-                   next_entry, [&](std::size_t row, std::size_t column) {
-                     return next_state_at(row_of(row), column_of(column));
-                   });
+  put_observations(
+      out, stored, observation_size_,
+      !states_.dense() && !next_states_apart_.dense() && newest_entry.has_value(),
+      [&](int slot) {
+        if (slot == newest) return *newest_entry;
+        const auto [store, row] = stored_next_state(slot);
+        return store.entry(row);
+      },
+      [&](int slot, int column) {
+        if (slot == newest) return pending_next_state_(column);
+        const auto [store, row] = stored_next_state(slot);
+        return store.at(row, column);
+      });
   // Actions as int and masks a byte per bit, as the format has them since before the buffer
   // stored them narrower.
   out.put_array_of<int>(stored, [this](std::size_t i) { return int{actions_[i]}; });
@@ -271,14 +271,13 @@ void ReplayBuffer::load(ByteReader& in) {
   size_ = size;
   const auto stored = static_cast<std::size_t>(size);
   const bool has_layouts = in.format_version() >= 2;
-  get_observations(
-      in, stored, observation_size_, "replay states",
-      [&](bool one_hot) {
-        if (has_layouts && !one_hot) states_.make_dense();
-      },
-      [this](std::size_t row, std::span<const float> values) {
-        states_.set(static_cast<int>(row), values);
-      });
+  const bool states_one_hot =
+      get_observations(in, stored, observation_size_, "replay states",
+                       [this](std::size_t row, std::span<const float> values) {
+                         states_.set(static_cast<int>(row), values);
+                       });
+  // As saved: rows that happen to be one-hot in a store that was dense leave it dense.
+  if (has_layouts && !states_one_hot) states_.make_dense();
   // Each s' kept as add() keeps it: the newest's aside, the others apart unless they are the
   // next slot's s. The states are in already.
   const int newest = newest_slot();
@@ -287,18 +286,17 @@ void ReplayBuffer::load(ByteReader& in) {
   if (has_layouts && in.get_bool("replay layout of next states apart")) {
     next_states_apart_.make_dense();
   }
-  get_observations(
-      in, stored, observation_size_, "replay next states", [](bool /*one_hot*/) {},
-      [&](std::size_t row, std::span<const float> values) {
-        const int slot = static_cast<int>(row);
-        if (slot == newest) {
-          pending_next_state_ =
-              Eigen::Map<const Eigen::RowVectorXf>(values.data(), observation_size_);
-          return;
-        }
-        states_.copy_row((slot + 1) % capacity_, following);
-        keep_next_state(slot, values, following_values);
-      });
+  get_observations(in, stored, observation_size_, "replay next states",
+                   [&](std::size_t row, std::span<const float> values) {
+                     const int slot = static_cast<int>(row);
+                     if (slot == newest) {
+                       pending_next_state_ =
+                           Eigen::Map<const Eigen::RowVectorXf>(values.data(), observation_size_);
+                       return;
+                     }
+                     states_.copy_row((slot + 1) % capacity_, following);
+                     keep_next_state(slot, values, following_values);
+                   });
   in.get_array_of<int>(stored, "replay actions", [this, &in](std::size_t i, int action) {
     if (action < 0 || action > kMaxAction) {
       in.fail(fmt::format("a replay action is {}, outside 0 to {}", action, kMaxAction));

@@ -86,8 +86,13 @@ class ReplayBuffer {
   std::span<const float> pending_next_state() const {
     return {pending_next_state_.data(), static_cast<std::size_t>(observation_size_)};
   }
+  // Where a slot's s' is kept, unless it is the newest's, kept aside: a row of one of the stores.
+  struct StoredRow {
+    const ObservationRows& store;
+    int row;
+  };
+  StoredRow stored_next_state(int slot) const;
   void copy_next_state(int slot, Eigen::Ref<Eigen::RowVectorXf> out) const;
-  float next_state_at(int slot, int column) const;
 
   int capacity_;
   int observation_size_;
