@@ -22,9 +22,9 @@ void BM_TrainingStep(benchmark::State& state, const std::string& algorithm) {
   std::unique_ptr<Env> env = make_env(kEnv);
   Config config = preset_for(algorithm);
   apply_task_defaults(config, kEnv, algorithm);
-  std::unique_ptr<Agent> agent = make_agent(algorithm, config,
-                                            static_cast<int>(env->observation_space().size()),
-                                            env->action_space().n, /*seed=*/0);
+  std::unique_ptr<Agent> agent =
+      make_agent(algorithm, config, static_cast<int>(env->observation_space().size()),
+                 env->action_space().n, /*seed=*/0);
   Observation observation = env->reset(0);
   agent->on_episode_start();
   auto step = [&] {

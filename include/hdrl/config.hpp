@@ -115,7 +115,8 @@ struct TomlTables {
 };
 
 // Every key of a TOML file; an unknown key or table, a wrong type or malformed TOML is an error.
-void apply_toml_file(Config& config, const std::filesystem::path& path, const TomlTables& tables = {});
+void apply_toml_file(Config& config, const std::filesystem::path& path,
+                     const TomlTables& tables = {});
 void apply_toml_text(Config& config, std::string_view text, std::string_view source_name,
                      const TomlTables& tables = {});
 // The keys that a TOML file sets for tables.selected, as --set assignments ("key=value", each

@@ -37,8 +37,7 @@ void HdcAgent::encode_latest(std::span<const float> observation) {
   if (config_.pre_encode) cached_observation_.assign(observation.begin(), observation.end());
 }
 
-void HdcAgent::member_q_values(int member, std::span<const float> observation,
-                               std::span<float> q) {
+void HdcAgent::member_q_values(int member, std::span<const float> observation, std::span<float> q) {
   encode_latest(observation);
   ensemble_.member_q_values(member, cached_features_.row(0), q);
 }

@@ -1,6 +1,6 @@
-// MpiJob on MPI, the MPI plugin's code. Rank 0 hands out the plan's indices from a thread of its own while its main
-// thread runs trials like every other rank; no other thread calls MPI meanwhile, which is all
-// that MPI_THREAD_SERIALIZED asks.
+// MpiJob on MPI, the MPI plugin's code. Rank 0 hands out the plan's indices from a thread of its
+// own while its main thread runs trials like every other rank; no other thread calls MPI meanwhile,
+// which is all that MPI_THREAD_SERIALIZED asks.
 
 #include "mpi_job.hpp"
 

@@ -373,9 +373,10 @@ std::set<std::string> apply_toml(Config& config, std::string_view text,
   for (const auto& [name, node] : table) {
     if (const auto* section = node.as_table()) {
       if (std::ranges::find(tables.known, name.str()) == tables.known.end()) {
-        throw Error(fmt::format("{}:{}: table [{}] names no algorithm (tables: {})", source_name,
-                                node.source().begin.line, name.str(),
-                                tables.known.empty() ? "none here" : fmt::format("{}", fmt::join(tables.known, ", "))));
+        throw Error(fmt::format(
+            "{}:{}: table [{}] names no algorithm (tables: {})", source_name,
+            node.source().begin.line, name.str(),
+            tables.known.empty() ? "none here" : fmt::format("{}", fmt::join(tables.known, ", "))));
       }
       // Every table is checked, so that a typo in one for another algorithm is found now.
       Config unused;
@@ -452,9 +453,8 @@ Config config_from_json(const nlohmann::json& values) {
   }
   for (const auto& item : values.items()) {
     const std::string& name = item.key();
-    const bool known = std::ranges::any_of(config_keys(), [&](const ConfigKey& key) {
-      return key.name == name;
-    });
+    const bool known =
+        std::ranges::any_of(config_keys(), [&](const ConfigKey& key) { return key.name == name; });
     if (!known) throw Error(fmt::format("the recorded config has an unknown key '{}'", name));
   }
   validate(config);

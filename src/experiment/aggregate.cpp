@@ -87,11 +87,11 @@ std::map<std::string, double> trial_metrics(const TrialResult& result) {
       {"total_steps", steps},
       {"episodes", episodes},
       {"us_per_step", 1e6 * wall / std::max(steps, 1.0)},
-      {"cumulative_return",
-       std::accumulate(result.returns.begin(), result.returns.end(), 0.0)},
+      {"cumulative_return", std::accumulate(result.returns.begin(), result.returns.end(), 0.0)},
       {"seconds_per_episode", wall / std::max(episodes, 1.0)},
   };
-  if (!result.returns.empty()) metrics["final_return"] = moving_average_curve(result.returns).back();
+  if (!result.returns.empty())
+    metrics["final_return"] = moving_average_curve(result.returns).back();
   if (!result.furthest_states.empty()) {
     metrics["furthest_state"] =
         *std::max_element(result.furthest_states.begin(), result.furthest_states.end());
@@ -189,11 +189,10 @@ std::string aggregate_csv(const Aggregate& aggregate) {
   for (const auto& group : aggregate.groups) {
     for (const auto& [name, metric] : group.metrics) {
       const Spread& spread = metric.spread;
-      out << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", group.variant,
-                         csv_number(group.value), group.algo, group.env, name, spread.n,
-                         csv_number(spread.mean), csv_number(spread.sd),
-                         csv_number(spread.ci95_low), csv_number(spread.ci95_high),
-                         csv_number(spread.median));
+      out << fmt::format(
+          "{},{},{},{},{},{},{},{},{},{},{}\n", group.variant, csv_number(group.value), group.algo,
+          group.env, name, spread.n, csv_number(spread.mean), csv_number(spread.sd),
+          csv_number(spread.ci95_low), csv_number(spread.ci95_high), csv_number(spread.median));
     }
   }
   return out.str();
@@ -219,10 +218,9 @@ std::string curves_csv(const std::vector<Group>& groups) {
         wall += group.trials[t]->wall_seconds[e];
       }
       const Spread spread = spread_of(values);
-      out << fmt::format("{},{},{},{},{},{:.6g},{},{},{},{:.6g}\n", group.variant->name,
-                         group.algo, group.env, e + 1, spread.n, spread.mean,
-                         csv_number(spread.sd), csv_number(spread.ci95_low),
-                         csv_number(spread.ci95_high),
+      out << fmt::format("{},{},{},{},{},{:.6g},{},{},{},{:.6g}\n", group.variant->name, group.algo,
+                         group.env, e + 1, spread.n, spread.mean, csv_number(spread.sd),
+                         csv_number(spread.ci95_low), csv_number(spread.ci95_high),
                          wall / static_cast<double>(spread.n));
     }
   }
@@ -250,7 +248,8 @@ TrialResult read_trial_result(const fs::path& experiment_directory, const Trial&
   try {
     result.summary = nlohmann::json::parse(summary);
     for (const char* key : {"wall_seconds", "total_steps", "episodes"}) {
-      if (!result.summary.at(key).is_number()) throw Error(fmt::format("'{}' is not a number", key));
+      if (!result.summary.at(key).is_number())
+        throw Error(fmt::format("'{}' is not a number", key));
     }
   } catch (const std::exception& e) {
     throw Error(fmt::format("'{}' is not a run summary: {}", summary_file.string(), e.what()));

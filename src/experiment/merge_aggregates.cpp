@@ -32,9 +32,10 @@ void require_same_sizes(const Aggregate& newer, const Aggregate& earlier,
     const nlohmann::json mine = mine_json.value(key, nlohmann::json());
     const nlohmann::json theirs = theirs_json.value(key, nlohmann::json());
     if (mine != theirs) {
-      throw Error(fmt::format("{}: its {} is {}, this run's is {}: not the same experiment's "
-                              "results, so they cannot be merged",
-                              source, key, theirs.dump(), mine.dump()));
+      throw Error(
+          fmt::format("{}: its {} is {}, this run's is {}: not the same experiment's "
+                      "results, so they cannot be merged",
+                      source, key, theirs.dump(), mine.dump()));
     }
   }
 }
@@ -60,8 +61,8 @@ void require_agreement(const GroupSummary& newer, const GroupSummary& earlier,
         throw Error(fmt::format(
             "{}: {} seed {} has {} = {}, this run has {}: the trials differ (another build or "
             "other settings), so they cannot be merged",
-            source, name_of(newer.configuration()), newer.seeds[i], metric, nlohmann::json(theirs).dump(),
-            nlohmann::json(values[i]).dump()));
+            source, name_of(newer.configuration()), newer.seeds[i], metric,
+            nlohmann::json(theirs).dump(), nlohmann::json(values[i]).dump()));
       }
     }
   }
@@ -81,9 +82,10 @@ Aggregate merge_aggregates(const ExperimentSpec& spec, Aggregate newer, const Ag
                            const std::string& source) {
   for (const char* curve_plot : {"return_vs_episode", "return_vs_time"}) {
     if (std::find(spec.plots.begin(), spec.plots.end(), curve_plot) != spec.plots.end()) {
-      throw Error(fmt::format("experiment '{}' plots learning curves, which {} does not carry: "
-                              "run all its trials in one directory instead",
-                              spec.name, source));
+      throw Error(
+          fmt::format("experiment '{}' plots learning curves, which {} does not carry: "
+                      "run all its trials in one directory instead",
+                      spec.name, source));
     }
   }
   require_same_sizes(newer, earlier, source);

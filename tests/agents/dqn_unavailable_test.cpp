@@ -14,8 +14,8 @@ namespace {
 using DdqnUnavailable = testing::ScratchDirectoryTest;
 
 TEST_F(DdqnUnavailable, TrainSaysThisBuildHasNoDqnAgents) {
-  const auto result = testing::run_hdrl("train --algo ddqn --env CartPole-v1 --episodes 1 --out " +
-                                        out());
+  const auto result =
+      testing::run_hdrl("train --algo ddqn --env CartPole-v1 --episodes 1 --out " + out());
   EXPECT_NE(result.exit_code, 0);
   EXPECT_THAT(result.output, ::testing::HasSubstr("this build of hdrl has no DQN agents "
                                                   "(configured with HDRL_WITH_TORCH=OFF)"));

@@ -56,8 +56,8 @@ class ExportCommand : public testing::ScratchDirectoryTest,
  protected:
   void SetUp() override {
     ScratchDirectoryTest::SetUp();
-    const auto trained = run_hdrl(fmt::format("train {} --env CartPole-v1 --out {}",
-                                              GetParam().train, out("run")));
+    const auto trained =
+        run_hdrl(fmt::format("train {} --env CartPole-v1 --out {}", GetParam().train, out("run")));
     ASSERT_EQ(trained.exit_code, 0) << trained.output;
     // CartPole states where the policy has work to do: within the episode's bounds.
     Pcg64 draws(11);
@@ -84,19 +84,18 @@ class ExportCommand : public testing::ScratchDirectoryTest,
     EXPECT_EQ(exported.exit_code, 0) << exported.output;
     for (const char* build : {"{1}/driver.c {0}/hdrl_policy.c -lm -o {0}/policy",
                               "-shared -fPIC {0}/hdrl_policy.c -lm -o {0}/policy.so"}) {
-      const auto compiled =
-          run_command(fmt::format(fmt::runtime(std::string("cc -std=c99 -O2 -Wall -Werror -I{0} ") +
-                                                build),
-                                  directory, dir_.string()));
+      const auto compiled = run_command(
+          fmt::format(fmt::runtime(std::string("cc -std=c99 -O2 -Wall -Werror -I{0} ") + build),
+                      directory, dir_.string()));
       EXPECT_EQ(compiled.exit_code, 0) << compiled.output;
     }
     return directory;
   }
 
   std::vector<std::string> exported_actions(const std::string& precision) {
-    return lines_of(run_command(export_policy(precision) + "/policy",
-                                (dir_ / "observations.txt").string())
-                        .output);
+    return lines_of(
+        run_command(export_policy(precision) + "/policy", (dir_ / "observations.txt").string())
+            .output);
   }
   std::vector<std::string> library_actions() {
     return lines_of(
@@ -155,10 +154,10 @@ INSTANTIATE_TEST_SUITE_P(Agents, ExportCommand, ::testing::ValuesIn(trained_agen
 class ExportErrors : public testing::ScratchDirectoryTest {};
 
 TEST_F(ExportErrors, NameAMemberOutsideTheEnsembleAnUnknownPrecisionAndAPolicyOfTheWrongShape) {
-  ASSERT_EQ(run_hdrl("train --algo bqhd --env CartPole-v1 --episodes 2 --set dim=64 --out " +
-                     out("run"))
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_hdrl("train --algo bqhd --env CartPole-v1 --episodes 2 --set dim=64 --out " + out("run"))
+          .exit_code,
+      0);
   const auto member =
       run_hdrl("export --checkpoint " + out("run") + " --member 10 --out " + out("member"));
   EXPECT_EQ(member.exit_code, 1);
@@ -179,9 +178,9 @@ TEST_F(ExportErrors, NameAMemberOutsideTheEnsembleAnUnknownPrecisionAndAPolicyOf
   EXPECT_EQ(wrong_env.exit_code, 1);
   EXPECT_THAT(wrong_env.output, HasSubstr("takes 4 observation values and chooses among 2 actions; "
                                           "the environment has 6 and 3"));
-  const auto not_a_library = run_hdrl("eval --policy-library " + out("c") +
-                                      "/hdrl_policy.c --env CartPole-v1 --episodes 1 --out " +
-                                      out("e2"));
+  const auto not_a_library =
+      run_hdrl("eval --policy-library " + out("c") +
+               "/hdrl_policy.c --env CartPole-v1 --episodes 1 --out " + out("e2"));
   EXPECT_EQ(not_a_library.exit_code, 1);
   EXPECT_THAT(not_a_library.output, HasSubstr("cannot load"));
 }

@@ -43,8 +43,8 @@ TEST_F(TrainCommand, SolveRuleUnmetRunsTheBudgetAndRecordsNull) {
 }
 
 TEST_F(TrainCommand, SolveRuleNeedsBothPartsAndAPositiveCount) {
-  const auto half = run_hdrl("train --algo qhd --env Chain-10 --episodes 4 --solve-count 2 --out " +
-                             out());
+  const auto half =
+      run_hdrl("train --algo qhd --env Chain-10 --episodes 4 --solve-count 2 --out " + out());
   EXPECT_NE(half.exit_code, 0);
   EXPECT_THAT(half.output, HasSubstr("--solve-return"));
   const auto zero = run_hdrl(
@@ -75,20 +75,21 @@ TEST_F(TrainCommand, WritesEpisodesCsvAndSummaryJson) {
 }
 
 TEST_F(TrainCommand, NamesTheTaskDefaultsItStartsFromAndWhy) {
-  const auto bqhd = run_hdrl("train --algo bqhd --env CartPole-v1 --episodes 1 --set dim=64 --out " +
-                             out("bqhd"));
+  const auto bqhd = run_hdrl(
+      "train --algo bqhd --env CartPole-v1 --episodes 1 --set dim=64 --out " + out("bqhd"));
   ASSERT_EQ(bqhd.exit_code, 0) << bqhd.output;
   EXPECT_THAT(bqhd.output, HasSubstr("CartPole-v1 defaults for bqhd"));
   EXPECT_THAT(bqhd.output, HasSubstr("obs_scale=2,2,20,3: the pole angle"));
   EXPECT_THAT(bqhd.output, HasSubstr("prior_scale=150: "));
 
-  const auto qhd = run_hdrl("train --algo qhd --env CartPole-v1 --episodes 1 --set dim=64 --out " +
-                            out("qhd"));
+  const auto qhd =
+      run_hdrl("train --algo qhd --env CartPole-v1 --episodes 1 --set dim=64 --out " + out("qhd"));
   ASSERT_EQ(qhd.exit_code, 0) << qhd.output;
   EXPECT_THAT(qhd.output, HasSubstr("obs_scale=2,2,20,3"));
   EXPECT_THAT(qhd.output, Not(HasSubstr("prior_scale=")));
 
-  const auto chain = run_hdrl("train --algo bqhd --env Chain-30 --episodes 1 --out " + out("chain"));
+  const auto chain =
+      run_hdrl("train --algo bqhd --env Chain-30 --episodes 1 --out " + out("chain"));
   ASSERT_EQ(chain.exit_code, 0) << chain.output;
   EXPECT_THAT(chain.output, HasSubstr("Chain-30 defaults for bqhd"));
   EXPECT_THAT(chain.output, HasSubstr("learning_starts=20: "));
@@ -147,7 +148,8 @@ TEST_F(TrainCommand, EvaluatesGreedilyOnTheSideWithoutChangingTraining) {
   EXPECT_EQ(without_wall_time(read(dir_ / "evaluated" / "episodes.csv")),
             without_wall_time(read(dir_ / "plain" / "episodes.csv")));
   const std::string evaluations = read(dir_ / "evaluated" / "evaluations.csv");
-  EXPECT_TRUE(evaluations.starts_with("total_steps,episodes,mean_return,min_return,max_return\n200,"))
+  EXPECT_TRUE(
+      evaluations.starts_with("total_steps,episodes,mean_return,min_return,max_return\n200,"))
       << evaluations;
   EXPECT_EQ(std::count(evaluations.begin(), evaluations.end(), '\n'), 4);  // 200, 400, 600
   const auto summary = nlohmann::json::parse(read(dir_ / "evaluated" / "summary.json"));
@@ -155,7 +157,8 @@ TEST_F(TrainCommand, EvaluatesGreedilyOnTheSideWithoutChangingTraining) {
   EXPECT_EQ(summary["evaluation"]["last"]["total_steps"], 600);
   EXPECT_FALSE(fs::exists(dir_ / "plain" / "evaluations.csv"));
   // The same seed evaluates the same: evaluation is as deterministic as training.
-  ASSERT_EQ(run_hdrl(run + " --eval-every 200 --eval-episodes 2 --out " + out("again")).exit_code, 0);
+  ASSERT_EQ(run_hdrl(run + " --eval-every 200 --eval-episodes 2 --out " + out("again")).exit_code,
+            0);
   EXPECT_EQ(read(dir_ / "again" / "evaluations.csv"), evaluations);
 }
 

@@ -200,7 +200,8 @@ TEST_F(ExperimentDirectory, FinishedOnlyAggregatesTheFinishedConfigurationsAndRu
 
   const auto partial = experiment("chain --quick --algos qhd,bqhd --finished-only --no-plot");
   ASSERT_EQ(partial.exit_code, 0) << partial.output;
-  EXPECT_THAT(partial.output, HasSubstr("the 2 of 4 configurations whose trials have all finished"));
+  EXPECT_THAT(partial.output,
+              HasSubstr("the 2 of 4 configurations whose trials have all finished"));
   EXPECT_THAT(partial.output, ::testing::Not(HasSubstr("[1/")));
   EXPECT_FALSE(fs::exists(out_ / "trials/default/bqhd/Chain-10/seed-1/summary.json"));
   EXPECT_FALSE(fs::exists(out_ / "trials/default/bqhd/Chain-20"));
@@ -258,10 +259,10 @@ TEST_F(MergedSittings, GiveTheAggregateOfOneRunOfAllTheirConfigurations) {
   EXPECT_THAT(merged.output, HasSubstr("merged 2 configurations' results from"));
 
   const fs::path whole = dir_ / "whole";
-  ASSERT_EQ(run_hdrl("experiment chain --quick --algos qhd,bqhd --no-plot --out '" +
-                     whole.string() + "'")
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_hdrl("experiment chain --quick --algos qhd,bqhd --no-plot --out '" + whole.string() + "'")
+          .exit_code,
+      0);
   const auto merged_aggregate = nlohmann::json::parse(read(out_ / "aggregate.json"));
   EXPECT_EQ(merged_aggregate["left_out"], nlohmann::json::array());
   EXPECT_EQ(without_times(merged_aggregate)["groups"],
@@ -277,8 +278,8 @@ TEST_F(MergedSittings, RefuseResultsThatDifferFromThisRunsAndKeepTheAggregateWri
   ASSERT_EQ(experiment("chain --quick --algos qhd --no-plot").exit_code, 0);
   const std::string written = read(out_ / "aggregate.json");
 
-  const auto merged = experiment("chain --quick --algos qhd --finished-only --no-plot" +
-                                 merge_earlier());
+  const auto merged =
+      experiment("chain --quick --algos qhd --finished-only --no-plot" + merge_earlier());
   EXPECT_EQ(merged.exit_code, 1);
   EXPECT_THAT(merged.output, HasSubstr("qhd on Chain-10 seed 1 has total_steps = 1.0"));
   EXPECT_THAT(merged.output, HasSubstr("cannot be merged"));
@@ -287,8 +288,10 @@ TEST_F(MergedSittings, RefuseResultsThatDifferFromThisRunsAndKeepTheAggregateWri
 
 TEST_F(MergedSittings, RefuseAnAggregateOfOtherSizes) {
   ASSERT_EQ(experiment("chain --quick --algos bqhd --seeds 1 --no-plot").exit_code, 0);
-  const auto merged = experiment("chain --quick --algos qhd,bqhd --seeds 1 --finished-only "
-                                 "--no-plot" + merge_earlier());
+  const auto merged = experiment(
+      "chain --quick --algos qhd,bqhd --seeds 1 --finished-only "
+      "--no-plot" +
+      merge_earlier());
   EXPECT_EQ(merged.exit_code, 1);
   EXPECT_THAT(merged.output, HasSubstr("its seeds is 2, this run's is 1"));
 }

@@ -55,12 +55,14 @@ TEST_F(TrialDirectories, ContinuesATrialFromACheckpointOfItsOwnArgumentsOnly) {
   testing::ScriptedEnv env(2);
   testing::ScriptedAgent agent;
   env.reset(0);
-  save_training_checkpoint(checkpoint, nlohmann::json::object(), /*finished=*/false, {}, agent, env, nullptr);
+  save_training_checkpoint(checkpoint, nlohmann::json::object(), /*finished=*/false, {}, agent, env,
+                           nullptr);
   EXPECT_TRUE(has_resumable_checkpoint(dir_, trials[0]));
   Trial longer = trials[0];
   longer.episodes = 80;  // the experiment changed since the checkpoint was written
   EXPECT_FALSE(has_resumable_checkpoint(dir_, longer));
-  save_training_checkpoint(checkpoint, nlohmann::json::object(), /*finished=*/true, {}, agent, env, nullptr);
+  save_training_checkpoint(checkpoint, nlohmann::json::object(), /*finished=*/true, {}, agent, env,
+                           nullptr);
   EXPECT_FALSE(has_resumable_checkpoint(dir_, trials[0])) << "a finished run starts over";
   std::ofstream(checkpoint, std::ios::trunc) << "damaged";
   EXPECT_FALSE(has_resumable_checkpoint(dir_, trials[0])) << "a damaged file starts over";

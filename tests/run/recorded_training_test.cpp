@@ -79,14 +79,20 @@ TEST_F(TrainAndRecord, RecordsAGreedyEvaluationEveryPeriodOnItsOwnEnvironment) {
 
 TEST_F(TrainAndRecord, RefusesAnEvaluationPlanThatIsNotPositiveOrHasNoEnvironment) {
   ScriptedEnv evaluation_env(3);
-  EXPECT_THAT([&] {
-    train_and_record(env_, agent_, {.steps = 10, .evaluation = EvaluationPlan{.every_steps = 0}},
-                     7, recorder(), nullptr, &evaluation_env);
-  }, ThrowsMessage<Error>(HasSubstr("a positive period")));
-  EXPECT_THAT([&] {
-    train_and_record(env_, agent_, {.steps = 10, .evaluation = EvaluationPlan{.every_steps = 5}},
-                     7, recorder(), nullptr, nullptr);
-  }, ThrowsMessage<Error>(HasSubstr("an environment of its own")));
+  EXPECT_THAT(
+      [&] {
+        train_and_record(env_, agent_,
+                         {.steps = 10, .evaluation = EvaluationPlan{.every_steps = 0}}, 7,
+                         recorder(), nullptr, &evaluation_env);
+      },
+      ThrowsMessage<Error>(HasSubstr("a positive period")));
+  EXPECT_THAT(
+      [&] {
+        train_and_record(env_, agent_,
+                         {.steps = 10, .evaluation = EvaluationPlan{.every_steps = 5}}, 7,
+                         recorder(), nullptr, nullptr);
+      },
+      ThrowsMessage<Error>(HasSubstr("an environment of its own")));
 }
 
 TEST_F(TrainAndRecord, WritesOneRowPerFinishedEpisodeWithTheStepsSoFar) {

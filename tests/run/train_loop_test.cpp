@@ -4,12 +4,11 @@
 
 #include <limits>
 #include <memory>
-
 #include <utility>
 #include <vector>
 
-#include "../support/scripted_run.hpp"
 #include "../support/error_of.hpp"
+#include "../support/scripted_run.hpp"
 #include "hdrl/envs/wrappers.hpp"
 #include "hdrl/error.hpp"
 
@@ -52,12 +51,11 @@ TEST(RunTraining, StopsBetweenEpisodesBeforeTheNextResetWhenAskedTo) {
   ScriptedEnv env(3);
   ScriptedAgent agent;
   std::vector<long long> asked;
-  const RunTotals totals = run_training(
-      env, agent, {.episodes = 10}, 7, nullptr, {},
-      {.go_on = [&](const RunTotals& so_far) {
-        asked.push_back(so_far.episodes);
-        return so_far.episodes < 2;
-      }});
+  const RunTotals totals = run_training(env, agent, {.episodes = 10}, 7, nullptr, {},
+                                        {.go_on = [&](const RunTotals& so_far) {
+                                          asked.push_back(so_far.episodes);
+                                          return so_far.episodes < 2;
+                                        }});
   EXPECT_EQ(totals.episodes, 2);
   EXPECT_EQ(asked, (std::vector<long long>{1, 2}));
   EXPECT_EQ(env.seeds.size(), 2U) << "no reset after the run stopped";

@@ -38,8 +38,7 @@ class HdcAgent final : public OffPolicyAgent {
   const PhasorEncoder& encoder() const { return encoder_; }
 
  private:
-  void member_q_values(int member, std::span<const float> observation,
-                       std::span<float> q) override;
+  void member_q_values(int member, std::span<const float> observation, std::span<float> q) override;
   void on_stored(int slot, const Transition& transition) override;
   void learn() override;
   void sync_target() override { ensemble_.sync_target(); }

@@ -78,8 +78,8 @@ class OffPolicyAgent : public Agent {
   StepSchedule schedule_;
   TieBreak acting_ties_;
   // Scratch, kept across steps so that acting allocates nothing.
-  std::vector<float> q_values_;      // one per action
-  std::vector<int> greedy_votes_;    // one per action: greedy_act's count
+  std::vector<float> q_values_;    // one per action
+  std::vector<int> greedy_votes_;  // one per action: greedy_act's count
 };
 
 }  // namespace hdrl

@@ -12,8 +12,8 @@ struct Spread {
   int n = 0;
   double mean = 0.0;
   double median = 0.0;
-  std::optional<double> sd;         // undefined for one value
-  std::optional<double> ci95_low;   // mean -+ t(0.975, n - 1) * sd / sqrt(n)
+  std::optional<double> sd;        // undefined for one value
+  std::optional<double> ci95_low;  // mean -+ t(0.975, n - 1) * sd / sqrt(n)
   std::optional<double> ci95_high;
 
   friend bool operator==(const Spread&, const Spread&) = default;

@@ -32,9 +32,9 @@ struct TrainingPlan {
 // the run, resumed, records what it would have recorded had it never stopped.
 struct RunState {
   RunTotals totals{};
-  long long solve_count = 0;            // episodes so far that met the solve rule
-  std::vector<double> recent_returns{}; // the last kAverageWindow returns, oldest first
-  long long evaluations = 0;            // evaluations recorded
+  long long solve_count = 0;             // episodes so far that met the solve rule
+  std::vector<double> recent_returns{};  // the last kAverageWindow returns, oldest first
+  long long evaluations = 0;             // evaluations recorded
   std::optional<EvaluationRecord> last_evaluation{};
   std::optional<EvaluationRecord> best_evaluation{};  // the first of the highest mean return
 

@@ -48,7 +48,7 @@ class RunRecorder {
 
   std::filesystem::path directory_;
   std::ofstream episodes_;
-  std::ofstream evaluations_;  // opened by the first evaluation
+  std::ofstream evaluations_;                  // opened by the first evaluation
   std::optional<bool> furthest_state_column_;  // decided by the first episode
 };
 

@@ -144,10 +144,11 @@ class StackedMlp {
     for (std::size_t l = 0; l < weights_.size(); ++l) {
       const torch::Tensor weight = weights_[l][member].t().contiguous();
       const torch::Tensor bias = biases_[l][member].contiguous();
-      layers.push_back({.inputs = static_cast<int>(weight.size(1)),
-                        .outputs = static_cast<int>(weight.size(0)),
-                        .weight = {weight.data_ptr<float>(), weight.data_ptr<float>() + weight.numel()},
-                        .bias = {bias.data_ptr<float>(), bias.data_ptr<float>() + bias.numel()}});
+      layers.push_back(
+          {.inputs = static_cast<int>(weight.size(1)),
+           .outputs = static_cast<int>(weight.size(0)),
+           .weight = {weight.data_ptr<float>(), weight.data_ptr<float>() + weight.numel()},
+           .bias = {bias.data_ptr<float>(), bias.data_ptr<float>() + bias.numel()}});
     }
     return layers;
   }

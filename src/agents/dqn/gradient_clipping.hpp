@@ -14,7 +14,6 @@ namespace hdrl {
 // every parameter's slice [i], is scaled by max_norm / (norm_i + 1e-6) where that is below 1.
 // One network's long gradient must not shrink another's, as separate networks' would not.
 //   parameters  tensors of shape [k, ...] whose grad() is defined
-void clip_gradient_norm_of_each_network(const std::vector<at::Tensor>& parameters,
-                                        double max_norm);
+void clip_gradient_norm_of_each_network(const std::vector<at::Tensor>& parameters, double max_norm);
 
 }  // namespace hdrl

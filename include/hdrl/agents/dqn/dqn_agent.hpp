@@ -44,8 +44,7 @@ class DqnAgent final : public OffPolicyAgent, public NetworkEnsembleSource {
  private:
   struct Networks;
 
-  void member_q_values(int member, std::span<const float> observation,
-                       std::span<float> q) override;
+  void member_q_values(int member, std::span<const float> observation, std::span<float> q) override;
   void learn() override;
   void sync_target() override;
   // The networks and Adam's state, in LibTorch's own archive format.
