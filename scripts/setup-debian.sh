@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev      # the test suite
   libbenchmark-dev               # micro-benchmarks
   clang libclang-rt-dev          # the fuzzers (libFuzzer, AddressSanitizer, UBSan)
+  clang-format-14                # the style test: every C++ file in .clang-format's style
   libbox2d-dev                   # LunarLander's physics (Box2D 2.4)
   zlib1g-dev                     # the CRC-32 that guards checkpoint files
   libtorch-dev                   # the DQN baselines (LibTorch 1.13; -DHDRL_WITH_TORCH=OFF skips)

@@ -42,9 +42,13 @@ function(hdrl_test name)
 endfunction()
 
 # A build may take only some folders' tests: the fuzz preset, whose sanitized build CI runs
-# beside the release suite, takes the HDC kernels' and the command's.
-set(HDRL_TEST_FOLDERS core envs hdc replay agents run experiment cli render package python
-    CACHE STRING "The folders of tests/ whose tests are built")
-foreach(folder ${HDRL_TEST_FOLDERS})
+# beside the release suite, takes the HDC kernels' and the command's. Empty means every folder,
+# so that a build tree configured before a folder was added still builds that folder's tests.
+set(HDRL_TEST_FOLDERS "" CACHE STRING "The folders of tests/ whose tests are built (empty: all)")
+set(hdrl_test_folders ${HDRL_TEST_FOLDERS})
+if(NOT hdrl_test_folders)
+  set(hdrl_test_folders core envs hdc replay agents run experiment cli render package python style)
+endif()
+foreach(folder ${hdrl_test_folders})
   add_subdirectory(${folder})
 endforeach()
