@@ -17,7 +17,7 @@ std::string whole_file() {
   const std::string header = R"({"run": {"algo": "bqhd"}, "finished": false, "build": "SSE2"})";
   const std::string body = "a body of binary state";
   for (const char c : std::string("HDRLCKPT")) prefix.put(c);
-  prefix.put(hdrl::kCheckpointFormatVersion);
+  prefix.put(hdrl::kFormatVersion);
   prefix.put<std::uint64_t>(header.size());
   prefix.put<std::uint64_t>(body.size());
   prefix.put<std::uint32_t>(0);  // wrong on purpose: patches reach the checks before it too

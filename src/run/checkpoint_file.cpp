@@ -123,7 +123,7 @@ void write_checkpoint_file(const fs::path& path, const nlohmann::json& header,
 
     ByteWriter prefix;
     for (const char c : kMagic) prefix.put(c);
-    prefix.put(kCheckpointFormatVersion);
+    prefix.put(kFormatVersion);
     prefix.put<std::uint64_t>(header_text.size());
     prefix.put<std::uint64_t>(body.written());
     prefix.put(contents.crc());
@@ -165,9 +165,9 @@ CheckpointContents parse_checkpoint(std::string_view bytes, const std::string& s
   }
   ByteReader prefix(bytes.substr(kMagic.size(), kPrefixSize - kMagic.size()), source);
   const auto version = prefix.get<std::uint32_t>("format version");
-  if (version < 1 || version > kCheckpointFormatVersion) {
+  if (version < 1 || version > kFormatVersion) {
     fail(fmt::format("has format version {}; this build reads versions 1 to {}", version,
-                     kCheckpointFormatVersion));
+                     kFormatVersion));
   }
   const auto header_size = prefix.get<std::uint64_t>("header size");
   const auto body_size = prefix.get<std::uint64_t>("body size");

@@ -131,7 +131,7 @@ TEST_F(CheckpointFile, NamesAnotherFormatVersion) {
   overwrite_with(other);
   EXPECT_THAT(reading_error(),
               HasSubstr(fmt::format("has format version 9; this build reads versions 1 to {}",
-                                    kCheckpointFormatVersion)));
+                                    kFormatVersion)));
 }
 
 }  // namespace

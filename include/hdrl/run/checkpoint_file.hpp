@@ -18,12 +18,10 @@
 
 namespace hdrl {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = kFormatVersion;
-
 struct CheckpointContents {
   nlohmann::json header;
   std::string body;
-  std::uint32_t format_version = kCheckpointFormatVersion;  // the body's layout
+  std::uint32_t format_version = kFormatVersion;  // the body's layout
 };
 
 // Writes the checkpoint whose body write_body puts. The body goes to the file as it is put, so a

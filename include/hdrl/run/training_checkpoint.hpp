@@ -23,11 +23,11 @@
 namespace hdrl {
 
 struct TrainingCheckpoint {
-  std::string source;     // "checkpoint 'PATH'", for messages
-  nlohmann::json run;     // the caller's description of the run
-  bool finished = false;  // false: saved between two episodes, to resume
-  std::string build;      // the writer's instruction sets
-  std::uint32_t format_version = kCheckpointFormatVersion;  // the layout of the bytes below
+  std::string source;                             // "checkpoint 'PATH'", for messages
+  nlohmann::json run;                             // the caller's description of the run
+  bool finished = false;                          // false: saved between two episodes, to resume
+  std::string build;                              // the writer's instruction sets
+  std::uint32_t format_version = kFormatVersion;  // the layout of the bytes below
   RunState progress{};
   std::string agent{};                   // Agent::save's bytes
   std::string environment{};             // the training environment's generator
