@@ -26,6 +26,8 @@ struct CommonConfig {
   double mask_prob = 1.0;
   Resample resample = Resample::episode;
   double learning_rate = 0.05;
+  int learning_rate_decay = 0;
+  double learning_rate_final_ratio = 1.0;  // 1: the step stays at learning_rate
   double gamma = 0.99;
   int batch_size = 32;
   int learning_starts = 0;

@@ -81,14 +81,14 @@ void HdcAgent::encode_minibatch() {
 }
 
 void HdcAgent::update_ensemble(const EncodedBatch& batch) {
-  const auto learning_rate = static_cast<float>(common().learning_rate);
+  const auto step_size = static_cast<float>(learning_rate());
   const auto gamma = static_cast<float>(common().gamma);
   if (config_.stacked) {
-    ensemble_.td_update(batch, learning_rate, gamma);
+    ensemble_.td_update(batch, step_size, gamma);
     return;
   }
   for (int member = 0; member < common().ensemble_size; ++member) {
-    ensemble_.td_update_member(member, batch, learning_rate, gamma);
+    ensemble_.td_update_member(member, batch, step_size, gamma);
   }
 }
 

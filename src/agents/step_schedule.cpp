@@ -25,6 +25,14 @@ double StepSchedule::epsilon() const {
   return config_.epsilon_start + progress * (config_.epsilon_min - config_.epsilon_start);
 }
 
+double StepSchedule::learning_rate() const {
+  const double progress =
+      state_.steps >= config_.learning_rate_decay
+          ? 1.0
+          : static_cast<double>(state_.steps) / static_cast<double>(config_.learning_rate_decay);
+  return config_.learning_rate * (1.0 + progress * (config_.learning_rate_final_ratio - 1.0));
+}
+
 StepDue StepSchedule::count_step(int replay_size) {
   ++state_.steps;
   const bool warmed_up = config_.learning_starts_unit == CountUnit::steps

@@ -55,6 +55,14 @@ std::vector<ConfigKey> make_keys() {
       {"learning_rate", &Config::learning_rate,
        "eta, step size of the TD update (Eq. 4); the DQNs: Adam's learning rate",
        Range{0, kInf, true, true}},
+      {"learning_rate_decay", &Config::learning_rate_decay,
+       "steps of the linear decay of the step from learning_rate to learning_rate x "
+       "learning_rate_final_ratio, as epsilon decays",
+       Range{0, 1 << 30}, "0"},
+      {"learning_rate_final_ratio", &Config::learning_rate_final_ratio,
+       "the step's final size as a fraction of learning_rate, reached after learning_rate_decay "
+       "steps; 1 = a constant step",
+       Range{0, 1}, "1"},
       {"gamma", &Config::gamma, "discount", Range{0, 1}},
       {"batch_size", &Config::batch_size, "transitions per training update", Range{1, 1 << 16}},
       {"learning_starts", &Config::learning_starts,

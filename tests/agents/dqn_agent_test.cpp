@@ -97,6 +97,22 @@ TEST(DdqnAgent, TrainsOnceTheBufferHoldsAMinibatch) {
   EXPECT_NE(agent.member_parameters(0), initial);
 }
 
+TEST(DdqnAgent, StopsMovingItsNetworkOnceAdamsStepHasDecayedToZero) {
+  Config config = small("ddqn");
+  config.learning_rate_decay = 10;
+  config.learning_rate_final_ratio = 0;
+  DqnAgent agent(config, 4, 2, 0);
+  const std::vector<float> initial = agent.member_parameters(0);
+  feed(agent, 5);
+  EXPECT_DOUBLE_EQ(agent.learning_rate(), 5e-4);
+  EXPECT_NE(agent.member_parameters(0), initial);
+  feed(agent, 5);
+  const std::vector<float> decayed = agent.member_parameters(0);
+  feed(agent, 5);
+  EXPECT_EQ(agent.updates(), 12);
+  EXPECT_EQ(agent.member_parameters(0), decayed);
+}
+
 TEST(DdqnAgent, MakesGradientStepsUpdatesEachTimeOneIsDue) {
   // rl-zoo's CartPole-v1 trains 128 times every 256 steps; here 3 times every 2 steps.
   Config config = small("ddqn");

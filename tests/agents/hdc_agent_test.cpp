@@ -132,6 +132,22 @@ TEST(HdcAgent, TrainsOnceTheBufferHoldsAMinibatch) {
   EXPECT_NE(agent.ensemble().weights(), initial);
 }
 
+TEST(HdcAgent, StopsMovingItsModelOnceItsStepHasDecayedToZero) {
+  Config config = small("bqhd");
+  config.learning_rate_decay = 10;
+  config.learning_rate_final_ratio = 0;
+  HdcAgent agent(config, 4, 2, 0);
+  const RowMatrix initial = agent.ensemble().weights();
+  feed(agent, 5);
+  EXPECT_DOUBLE_EQ(agent.learning_rate(), 0.025);
+  EXPECT_NE(agent.ensemble().weights(), initial);
+  feed(agent, 5);
+  const RowMatrix decayed = agent.ensemble().weights();
+  feed(agent, 5);
+  EXPECT_EQ(agent.updates(), 12);
+  EXPECT_EQ(agent.ensemble().weights(), decayed);
+}
+
 TEST(HdcAgent, SyncsItsTargetEveryTargetSyncSteps) {
   Config config = small("bqhd");
   config.target_sync = 10;

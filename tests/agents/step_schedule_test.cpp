@@ -54,6 +54,34 @@ TEST(StepSchedule, WaitsForLearningStartsEpisodesToEndWhenCountingEpisodes) {
   EXPECT_EQ(due, (std::vector<long long>{12, 15}));
 }
 
+TEST(StepSchedule, ShrinksTheStepLinearlyOverLearningRateDecaySteps) {
+  CommonConfig config = schedule_config();
+  config.learning_rate = 0.1;
+  config.learning_rate_decay = 8;
+  config.learning_rate_final_ratio = 0.25;
+  StepSchedule schedule(config);
+  std::vector<double> steps{schedule.learning_rate()};
+  for (int replay_size = 1; replay_size <= 10; ++replay_size) {
+    schedule.count_step(replay_size);
+    steps.push_back(schedule.learning_rate());
+  }
+  const std::vector<double> expected{0.1,     0.090625, 0.08125, 0.071875, 0.0625, 0.053125,
+                                     0.04375, 0.034375, 0.025,   0.025,    0.025};
+  ASSERT_EQ(steps.size(), expected.size());
+  for (std::size_t i = 0; i < steps.size(); ++i) EXPECT_NEAR(steps[i], expected[i], 1e-15) << i;
+}
+
+TEST(StepSchedule, KeepsTheStepExactlyAtLearningRateWhenTheFinalRatioIsOne) {
+  CommonConfig config = schedule_config();
+  config.learning_rate = 0.07;
+  config.learning_rate_decay = 5;
+  StepSchedule schedule(config);
+  for (int replay_size = 1; replay_size <= 8; ++replay_size) {
+    schedule.count_step(replay_size);
+    EXPECT_EQ(schedule.learning_rate(), 0.07) << replay_size;
+  }
+}
+
 TEST(StepSchedule, CopiesTheTargetEveryTargetSyncSteps) {
   StepSchedule schedule(schedule_config());
   EXPECT_EQ(due_steps(schedule, 12, [](StepDue due) { return due.sync_target; }),

@@ -114,6 +114,8 @@ INSTANTIATE_TEST_SUITE_P(
                       OutOfRange{"gamma=1.01", "'gamma'"},
                       OutOfRange{"learning_rate=0", "'learning_rate'"},
                       OutOfRange{"learning_rate=inf", "'learning_rate' = inf"},
+                      OutOfRange{"learning_rate_final_ratio=1.5", "'learning_rate_final_ratio'"},
+                      OutOfRange{"learning_rate_decay=-1", "'learning_rate_decay' = -1"},
                       OutOfRange{"prior_scale=inf", "'prior_scale' = inf"},
                       OutOfRange{"batch_size=0", "'batch_size'"},
                       OutOfRange{"model_init=uniform", "'model_init' = 'uniform' is not one of"},

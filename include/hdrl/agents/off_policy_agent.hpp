@@ -35,6 +35,8 @@ class OffPolicyAgent : public Agent {
   int ensemble_size() const { return common_.ensemble_size; }
   int observation_size() const { return observation_size_; }
   double epsilon() const { return schedule_.epsilon(); }
+  // The training update's step size now (learning_rate, decayed as the schedule says).
+  double learning_rate() const { return schedule_.learning_rate(); }
   int acting_member() const { return schedule_.state().acting_member; }
   long long steps() const { return schedule_.state().steps; }
   long long updates() const { return schedule_.state().updates; }

@@ -35,6 +35,9 @@ class StepSchedule {
   void start_step(Pcg64& acting_rng);
   // epsilon_start to epsilon_min, linearly over the first epsilon_decay steps.
   double epsilon() const;
+  // learning_rate to learning_rate x learning_rate_final_ratio, linearly over the first
+  // learning_rate_decay steps; exactly learning_rate throughout when the ratio is 1.
+  double learning_rate() const;
   // Counts a stored transition, the buffer now holding replay_size of them.
   StepDue count_step(int replay_size);
   void count_update() { ++state_.updates; }

@@ -302,6 +302,9 @@ void DqnAgent::learn() {
     losses.mul_(view_of(minibatch_.masks.data(), {batch, members}).t());
   }
   const torch::Tensor loss = losses.sum().div_(static_cast<double>(batch));
+  // Adam's step follows the schedule; its moment estimates are left as they are.
+  static_cast<torch::optim::AdamOptions&>(nets.optimizer.param_groups().front().options())
+      .lr(learning_rate());
   nets.optimizer.zero_grad();
   loss.backward();
   if (max_grad_norm_ > 0)
