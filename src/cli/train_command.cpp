@@ -29,17 +29,6 @@
 namespace hdrl::cli {
 namespace {
 
-Config build_config(const TrainArgs& args) {
-  Config config = preset_for(args.algo);
-  apply_task_defaults(config, args.env, args.algo);
-  if (!args.config_file.empty()) {
-    apply_toml_file(config, args.config_file, {.selected = args.algo, .known = all_algorithms()});
-  }
-  for (const auto& assignment : args.sets) apply_assignment(config, assignment);
-  validate(config);
-  return config;
-}
-
 // Says which of the task's measured defaults this run starts from, so that a setting the user
 // did not choose is never silent.
 void report_task_defaults(const TrainArgs& args) {
@@ -165,7 +154,7 @@ void train_from_scratch(const TrainArgs& args) {
   RunStart start{.env_options = parse_env_options(args.env_opts)};
   const TrainingPlan plan = build_plan(args);  // a bad flag is named before anything is made
   start.env = make_env(args.env, start.env_options);
-  const Config config = build_config(args);
+  const Config config = training_config(args.algo, args.env, args.config_file, args.sets);
   report_task_defaults(args);
   start.agent =
       make_agent(args.algo, config, static_cast<int>(start.env->observation_space().size()),

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "hdrl/error.hpp"
+#include "hdrl/run/task_defaults.hpp"
 #include "hdrl/run/training_checkpoint.hpp"
 
 namespace hdrl {
@@ -25,24 +26,99 @@ nlohmann::json recorded_identity(const fs::path& directory) {
   return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
 }
 
+// A run's arguments less its --set pairs, whose effect the config it records holds.
+std::vector<std::string> arguments_but_sets(const std::vector<std::string>& arguments) {
+  std::vector<std::string> kept;
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    if (arguments[i] == "--set") {
+      ++i;
+    } else {
+      kept.push_back(arguments[i]);
+    }
+  }
+  return kept;
+}
+
+// Whether the run in `directory` was started with the trial's arguments, but for the --set pairs.
+bool has_arguments_of(const fs::path& directory, const Trial& trial) {
+  const nlohmann::json identity = recorded_identity(directory);
+  if (identity.is_discarded() || !identity.contains("arguments") ||
+      !identity.at("arguments").is_array()) {
+    return false;
+  }
+  try {
+    return arguments_but_sets(identity.at("arguments").get<std::vector<std::string>>()) ==
+           arguments_but_sets(trial.train_arguments());
+  } catch (const nlohmann::json::exception&) {
+    return false;  // arguments that are not all strings are no trial's
+  }
+}
+
+// The config this build runs the trial with.
+Config config_of(const Trial& trial) {
+  return training_config(trial.algo, trial.env, {}, trial.sets);
+}
+
+// The config a finished run records in its summary.json; throws hdrl::Error if it has none that
+// this build reads.
+Config recorded_config(const fs::path& directory) {
+  std::ifstream in(directory / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (summary.is_discarded() || !summary.contains("config")) {
+    throw Error("its summary.json records no config");
+  }
+  return config_from_json(summary.at("config"));
+}
+
+// The first key whose value differs, as "key = recorded where this experiment's trial has
+// expected"; empty if none does.
+std::string first_difference(const Config& recorded, const Config& expected) {
+  const nlohmann::json was = to_json(recorded);
+  const nlohmann::json is = to_json(expected);
+  for (const auto& item : is.items()) {
+    if (was.at(item.key()) != item.value()) {
+      return fmt::format("{} = {} where this experiment's trial has {}", item.key(),
+                         was.at(item.key()).dump(), item.value().dump());
+    }
+  }
+  return "";
+}
+
+// A finished run is the trial if it ran with the same arguments but for the --set pairs, and
+// with the config this build gives the trial: a key pinned at its default then names the same
+// trial, and a default changed since a run finished names another.
 bool has_finished(const fs::path& out, const Trial& trial) {
   const fs::path directory = out / trial.directory();
   if (!fs::exists(directory / "summary.json")) return false;
+  auto refuse = [&](const std::string& why) {
+    return Error(fmt::format(
+        "'{}' holds a finished trial run {}: choose another --out, or delete that directory to "
+        "run it again",
+        directory.string(), why));
+  };
   // A finished run whose settings cannot be read is refused as well: taking it as this trial
   // could put another run's results into the aggregate. (A failed parse gives a discarded value,
   // which compares neither equal nor unequal to anything, so it is tested for first.)
   const nlohmann::json identity = recorded_identity(directory);
-  if (identity.is_discarded()) {
-    throw Error(fmt::format(
-        "'{}' holds a finished trial run whose trial.json is missing or unreadable, so its "
-        "settings are unknown: choose another --out, or delete that directory to run it again",
-        directory.string()));
+  if (identity.is_discarded() || !identity.contains("arguments") ||
+      !identity.at("arguments").is_array()) {
+    throw refuse("whose trial.json is missing or unreadable, so its settings are unknown");
   }
-  if (identity != identity_of(trial)) {
-    throw Error(fmt::format(
-        "'{}' holds a finished trial run with other settings than this experiment's: choose "
-        "another --out, or delete that directory to run it again",
-        directory.string()));
+  if (!has_arguments_of(directory, trial)) {
+    throw refuse("with other settings than this experiment's");
+  }
+  Config recorded;
+  try {
+    recorded = recorded_config(directory);
+  } catch (const Error& e) {
+    throw refuse(fmt::format("whose settings are unknown ({})", e.what()));
+  }
+  const Config expected = config_of(trial);
+  if (recorded != expected) {
+    throw refuse(
+        fmt::format("with other settings than this experiment's ({}; a default may have "
+                    "changed since it ran)",
+                    first_difference(recorded, expected)));
   }
   return true;
 }
@@ -58,9 +134,16 @@ std::vector<Trial> pending_trials(const std::vector<Trial>& trials, const fs::pa
 
 bool has_resumable_checkpoint(const fs::path& out, const Trial& trial) {
   const fs::path directory = out / trial.directory();
-  if (!is_resumable_checkpoint(directory / kCheckpointFileName)) return false;
-  const nlohmann::json identity = recorded_identity(directory);
-  return !identity.is_discarded() && identity == identity_of(trial);
+  const fs::path path = directory / kCheckpointFileName;
+  if (!is_resumable_checkpoint(path) || !has_arguments_of(directory, trial)) return false;
+  // A run begun with other defaults starts over rather than finish with them.
+  try {
+    return config_from_json(read_training_checkpoint(path).run.at("config")) == config_of(trial);
+  } catch (const Error&) {
+    return false;
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
 }
 
 void write_trial_identity(const fs::path& out, const Trial& trial) {

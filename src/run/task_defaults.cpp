@@ -172,4 +172,17 @@ void apply_task_defaults(Config& config, std::string_view env_name, std::string_
   }
 }
 
+Config training_config(std::string_view algorithm, std::string_view env_name,
+                       const std::filesystem::path& config_file,
+                       std::span<const std::string> assignments) {
+  Config config = preset_for(algorithm);
+  apply_task_defaults(config, env_name, algorithm);
+  if (!config_file.empty()) {
+    apply_toml_file(config, config_file, {.selected = algorithm, .known = all_algorithms()});
+  }
+  for (const auto& assignment : assignments) apply_assignment(config, assignment);
+  validate(config);
+  return config;
+}
+
 }  // namespace hdrl

@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "../support/scratch_directory.hpp"
-#include "../support/scripted_run.hpp"
+#include "../support/trial_records.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/run/training_checkpoint.hpp"
 
@@ -37,35 +37,86 @@ std::vector<Trial> two_by_two() {
   return trials;
 }
 
+using testing::recorded_config_of;
+
 class TrialDirectories : public testing::ScratchDirectoryTest {
  protected:
-  // What a trial's directory holds once `hdrl train` has finished it.
-  void finish(const Trial& trial) const {
+  // What a trial's directory holds once `hdrl train` has finished it, with that config.
+  void finish(const Trial& trial, const nlohmann::json& config) const {
     write_trial_identity(dir_, trial);
-    std::ofstream(dir_ / trial.directory() / "summary.json") << "{}";
+    testing::write_summary(dir_ / trial.directory(), config);
+  }
+  void finish(const Trial& trial) const { finish(trial, recorded_config_of(trial)); }
+
+  // What it holds after an episode of a run with that config, stopped before it finished.
+  void begin(const Trial& trial, const nlohmann::json& config) const {
+    write_trial_identity(dir_, trial);
+    testing::write_checkpoint(dir_ / trial.directory(), config);
   }
 };
 
-TEST_F(TrialDirectories, ContinuesATrialFromACheckpointOfItsOwnArgumentsOnly) {
+TEST_F(TrialDirectories, ContinuesATrialFromACheckpointOfItsOwnSettingsOnly) {
   const std::vector<Trial> trials = two_by_two();
   EXPECT_FALSE(has_resumable_checkpoint(dir_, trials[0]));
   write_trial_identity(dir_, trials[0]);
   EXPECT_FALSE(has_resumable_checkpoint(dir_, trials[0])) << "an identity without a checkpoint";
-  const fs::path checkpoint = dir_ / trials[0].directory() / kCheckpointFileName;
-  testing::ScriptedEnv env(2);
-  testing::ScriptedAgent agent;
-  env.reset(0);
-  save_training_checkpoint(checkpoint, nlohmann::json::object(), /*finished=*/false, {}, agent, env,
-                           nullptr);
+  begin(trials[0], recorded_config_of(trials[0]));
   EXPECT_TRUE(has_resumable_checkpoint(dir_, trials[0]));
   Trial longer = trials[0];
   longer.episodes = 80;  // the experiment changed since the checkpoint was written
   EXPECT_FALSE(has_resumable_checkpoint(dir_, longer));
-  save_training_checkpoint(checkpoint, nlohmann::json::object(), /*finished=*/true, {}, agent, env,
-                           nullptr);
+  const fs::path directory = dir_ / trials[0].directory();
+  testing::write_checkpoint(directory, recorded_config_of(trials[0]), /*finished=*/true);
   EXPECT_FALSE(has_resumable_checkpoint(dir_, trials[0])) << "a finished run starts over";
+  const fs::path checkpoint = directory / kCheckpointFileName;
   std::ofstream(checkpoint, std::ios::trunc) << "damaged";
   EXPECT_FALSE(has_resumable_checkpoint(dir_, trials[0])) << "a damaged file starts over";
+}
+
+TEST_F(TrialDirectories, StartsOverACheckpointOfARunBegunWithAnotherDefault) {
+  const Trial trial = two_by_two()[0];
+  nlohmann::json older = recorded_config_of(trial);
+  older["gamma"] = 0.95;  // as if the build that began it had another default discount
+  begin(trial, older);
+  EXPECT_FALSE(has_resumable_checkpoint(dir_, trial));
+}
+
+TEST_F(TrialDirectories, TakesAFinishedTrialWhoseSettingsNowPinAKeyAtTheValueItHad) {
+  const Trial trial = two_by_two()[0];
+  finish(trial);
+  Trial pinned = trial;
+  pinned.sets = {"gamma=0.99"};  // the preset's own discount, now stated by the experiment
+  ASSERT_EQ(recorded_config_of(pinned), recorded_config_of(trial));
+  EXPECT_TRUE(pending_trials({pinned}, dir_).empty());
+  begin(trial, recorded_config_of(trial));
+  fs::remove(dir_ / trial.directory() / "summary.json");
+  EXPECT_TRUE(has_resumable_checkpoint(dir_, pinned));
+}
+
+TEST_F(TrialDirectories, RefusesAFinishedTrialThatRanWithAnotherDefaultNamingTheKey) {
+  const Trial trial = two_by_two()[1];
+  nlohmann::json older = recorded_config_of(trial);
+  older["gamma"] = 0.95;
+  finish(trial, older);
+  try {
+    pending_trials({trial}, dir_);
+    FAIL() << "a trial run with another default was taken as finished";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr((dir_ / trial.directory()).string()));
+    EXPECT_THAT(e.what(), HasSubstr("gamma = 0.95 where this experiment's trial has 0.99"));
+  }
+}
+
+TEST_F(TrialDirectories, RefusesAFinishedTrialWhoseSummaryRecordsNoConfig) {
+  const Trial trial = two_by_two()[0];
+  write_trial_identity(dir_, trial);
+  std::ofstream(dir_ / trial.directory() / "summary.json") << "{}";
+  try {
+    pending_trials({trial}, dir_);
+    FAIL() << "a finished trial of unknown config was taken as finished";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("its summary.json records no config"));
+  }
 }
 
 TEST_F(TrialDirectories, HasEveryTrialPendingBeforeAnyRan) {

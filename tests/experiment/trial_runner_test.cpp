@@ -12,10 +12,9 @@
 #include <fstream>
 
 #include "../support/scratch_directory.hpp"
-#include "../support/scripted_run.hpp"
+#include "../support/trial_records.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/experiment/resume.hpp"
-#include "hdrl/run/training_checkpoint.hpp"
 
 namespace hdrl {
 namespace {
@@ -53,11 +52,7 @@ TEST_F(TrialRunner, ResumesATrialFromItsCheckpointAfterItsLogSoFar) {
   const Trial& trial = kTrials.front();
   write_trial_identity(dir_, trial);
   const fs::path directory = dir_ / trial.directory();
-  testing::ScriptedEnv env(2);
-  testing::ScriptedAgent agent;
-  env.reset(0);
-  save_training_checkpoint(directory / kCheckpointFileName, nlohmann::json::object(),
-                           /*finished=*/false, {}, agent, env, nullptr);
+  testing::write_checkpoint(directory, testing::recorded_config_of(trial));
   std::ofstream(directory / "log.txt") << "the first sitting's output\n";
   run_trials("/bin/echo", {trial}, 0, 1, dir_, {});
   EXPECT_EQ(read(directory / "log.txt"),
@@ -67,7 +62,7 @@ TEST_F(TrialRunner, ResumesATrialFromItsCheckpointAfterItsLogSoFar) {
 TEST_F(TrialRunner, RecordsTheIdentityThatARerunChecks) {
   run_trials("/bin/true", kTrials, 0, 1, dir_, {});
   for (const Trial& trial : kTrials) {
-    std::ofstream(dir_ / trial.directory() / "summary.json") << "{}";  // as `hdrl train` would
+    testing::write_summary(dir_ / trial.directory(), testing::recorded_config_of(trial));
   }
   EXPECT_TRUE(pending_trials(kTrials, dir_).empty());
 }

@@ -1,10 +1,13 @@
 #pragma once
 
 // An experiment's output directory across sittings. Each trial's directory records the
-// arguments it runs with (trial.json) before it starts, and its summary.json once it has
-// finished: a rerun skips the trials that finished with the same arguments, continues those
-// that have a checkpoint from the same arguments, starts the others over, and refuses a
-// directory whose finished trials were run with other ones.
+// arguments it runs with (trial.json) before it starts, and the run records its config in its
+// checkpoint and, once it has finished, its summary.json. A trial's settings are its arguments
+// but for the --set pairs, and the config this build makes of them (preset, task defaults, sets):
+// a rerun skips the trials that finished with the same settings, continues those that have a
+// checkpoint with them, starts the others over, and refuses a directory whose finished trials
+// were run with other ones. So a key pinned at the value it had is the same trial, and a default
+// changed since a trial ran makes it another.
 
 #include <cstddef>
 #include <filesystem>
@@ -15,12 +18,12 @@
 namespace hdrl {
 
 // The trials of `trials` that have not finished in `out`, in their order. Throws hdrl::Error
-// for a finished trial that was run with other arguments.
+// for a finished trial that was run with other settings, naming the first key that differs.
 std::vector<Trial> pending_trials(const std::vector<Trial>& trials,
                                   const std::filesystem::path& out);
 
 // Whether `trial`'s directory below `out` holds a whole checkpoint of an unfinished run with the
-// trial's arguments, from which `hdrl train --resume` continues it. Call it before
+// trial's settings, from which `hdrl train --resume` continues it. Call it before
 // write_trial_identity.
 bool has_resumable_checkpoint(const std::filesystem::path& out, const Trial& trial);
 

@@ -3,6 +3,8 @@
 // Per-task hyperparameters, as rl-zoo keeps a file per environment: each entry is a --set
 // assignment with the measurement behind it (docs/REPRODUCTION.md has the runs).
 
+#include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -28,5 +30,12 @@ const std::vector<TaskDefault>& task_defaults(std::string_view env_name);
 // an unknown algorithm.
 std::vector<TaskDefault> task_defaults_for(std::string_view env_name, std::string_view algorithm);
 void apply_task_defaults(Config& config, std::string_view env_name, std::string_view algorithm);
+
+// The config a training run of `algorithm` on `env_name` runs with: the algorithm's preset, the
+// task's defaults, a TOML file's keys (none if config_file is empty) and the --set assignments,
+// in that order, validated. Throws hdrl::Error naming what is wrong.
+Config training_config(std::string_view algorithm, std::string_view env_name,
+                       const std::filesystem::path& config_file,
+                       std::span<const std::string> assignments);
 
 }  // namespace hdrl
