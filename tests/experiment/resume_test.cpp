@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/error_of.hpp"
 #include "../support/scratch_directory.hpp"
 #include "../support/trial_records.hpp"
 #include "hdrl/error.hpp"
@@ -98,25 +99,17 @@ TEST_F(TrialDirectories, RefusesAFinishedTrialThatRanWithAnotherDefaultNamingThe
   nlohmann::json older = recorded_config_of(trial);
   older["gamma"] = 0.95;
   finish(trial, older);
-  try {
-    pending_trials({trial}, dir_);
-    FAIL() << "a trial run with another default was taken as finished";
-  } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr((dir_ / trial.directory()).string()));
-    EXPECT_THAT(e.what(), HasSubstr("gamma = 0.95 where this experiment's trial has 0.99"));
-  }
+  const std::string message = testing::error_of([&] { pending_trials({trial}, dir_); });
+  EXPECT_THAT(message, HasSubstr((dir_ / trial.directory()).string()));
+  EXPECT_THAT(message, HasSubstr("gamma = 0.95 where this experiment's trial has 0.99"));
 }
 
 TEST_F(TrialDirectories, RefusesAFinishedTrialWhoseSummaryRecordsNoConfig) {
   const Trial trial = two_by_two()[0];
   write_trial_identity(dir_, trial);
   std::ofstream(dir_ / trial.directory() / "summary.json") << "{}";
-  try {
-    pending_trials({trial}, dir_);
-    FAIL() << "a finished trial of unknown config was taken as finished";
-  } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("its summary.json records no config"));
-  }
+  EXPECT_THAT(testing::error_of([&] { pending_trials({trial}, dir_); }),
+              HasSubstr("its summary.json records no config"));
 }
 
 TEST_F(TrialDirectories, HasEveryTrialPendingBeforeAnyRan) {
