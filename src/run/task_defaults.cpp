@@ -36,6 +36,14 @@ const TaskDefault kCartPolePrior{
     "prior spread ~2.4 in Q units: BQHD 1999 on CartPole-long over 5 seeds, against 1511 with "
     "63 and 225 with 5 (docs/REPRODUCTION.md, tuning log)",
     kEnsembles};
+// A cart that drifts at 0.2 m/s reaches the track's edge about 350 steps after it starts to
+// drift: at 0.99 that loss weighs 0.99^350 = 3% in the Q-values, too little to stop in time.
+const TaskDefault kCartPoleLongDiscount{
+    "gamma=0.997",
+    "runs at the 2000-step cap fell back as the cart drifted off the track, a loss 350 steps away "
+    "that 0.99 weighs at 3% and 0.997 at 35%: every tuning seed at 2000 at episode 400, the "
+    "slowest seed's cumulative return 462 629 against 321 603 (docs/REPRODUCTION.md, tuning log)",
+    kBqhd};
 const TaskDefault kAcrobotScale{
     "obs_scale=1,1,1,1,0.3,0.15",
     "the Python reference's BQHD reached Acrobot-sparse's goal in 83-98% of late episodes with it, "
@@ -129,7 +137,8 @@ const TaskDefault kDeepSeaEnsembleSize{
 const std::map<std::string_view, std::vector<TaskDefault>>& table() {
   static const std::map<std::string_view, std::vector<TaskDefault>> defaults{
       {"CartPole-v1", {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior}},
-      {"CartPole-long", {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior}},
+      {"CartPole-long",
+       {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior, kCartPoleLongDiscount}},
       {"Acrobot-v1", {kAcrobotScale}},
       {"Acrobot-sparse", {kAcrobotScale, kAcrobotPriorUnit, kAcrobotPrior}},
       {"Chain-N",

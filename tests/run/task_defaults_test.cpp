@@ -14,6 +14,20 @@ TEST(TaskDefaults, GiveCartPoleItsMeasuredBandwidth) {
   }
 }
 
+TEST(TaskDefaults, GiveBqhdALongerHorizonOnlyWhereEpisodesLast2000Steps) {
+  Config long_episodes = preset_for("bqhd");
+  apply_task_defaults(long_episodes, "CartPole-long", "bqhd");
+  EXPECT_EQ(long_episodes.gamma, 0.997);
+  Config short_episodes = preset_for("bqhd");
+  apply_task_defaults(short_episodes, "CartPole-v1", "bqhd");
+  EXPECT_EQ(short_episodes.gamma, preset_for("bqhd").gamma);
+  for (const char* algorithm : {"qhd", "tqhd"}) {
+    Config config = preset_for(algorithm);
+    apply_task_defaults(config, "CartPole-long", algorithm);
+    EXPECT_EQ(config.gamma, preset_for(algorithm).gamma) << algorithm;
+  }
+}
+
 TEST(TaskDefaults, GiveThePriorOnlyToTheEnsembles) {
   Config qhd = preset_for("qhd");
   apply_task_defaults(qhd, "CartPole-v1", "qhd");
