@@ -11,6 +11,7 @@
 #include "hdrl/config.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"
+#include "hdrl/run/task_defaults.hpp"
 
 namespace hdrl {
 namespace {
@@ -185,9 +186,7 @@ void check(const ExperimentSpec& spec, const std::string& file) {
     // One check per configuration, whichever seeds it runs.
     if (trial.seed != static_cast<std::uint64_t>(spec.first_seed)) continue;
     try {
-      Config config = preset_for(trial.algo);
-      for (const auto& assignment : trial.sets) apply_assignment(config, assignment);
-      validate(config);
+      training_config(trial.algo, trial.env, {}, trial.sets);  // what the trial would run with
     } catch (const Error& e) {
       fail(fmt::format("variant '{}', {}: {}", trial.variant, trial.algo, e.what()));
     }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -20,38 +21,36 @@ namespace fs = std::filesystem;
 
 nlohmann::json identity_of(const Trial& trial) { return {{"arguments", trial.train_arguments()}}; }
 
-// The identity recorded in the trial's directory: a discarded value if it is missing or unreadable.
-nlohmann::json recorded_identity(const fs::path& directory) {
+// The arguments recorded in the trial's directory; nothing if trial.json is missing, unreadable
+// or holds no list of strings.
+std::optional<std::vector<std::string>> recorded_arguments(const fs::path& directory) {
   std::ifstream in(directory / "trial.json");
-  return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-}
-
-// A run's arguments less its --set pairs, whose effect the config it records holds.
-std::vector<std::string> arguments_but_sets(const std::vector<std::string>& arguments) {
-  std::vector<std::string> kept;
-  for (std::size_t i = 0; i < arguments.size(); ++i) {
-    if (arguments[i] == "--set") {
-      ++i;
-    } else {
-      kept.push_back(arguments[i]);
-    }
-  }
-  return kept;
-}
-
-// Whether the run in `directory` was started with the trial's arguments, but for the --set pairs.
-bool has_arguments_of(const fs::path& directory, const Trial& trial) {
-  const nlohmann::json identity = recorded_identity(directory);
-  if (identity.is_discarded() || !identity.contains("arguments") ||
-      !identity.at("arguments").is_array()) {
-    return false;
-  }
+  const nlohmann::json identity = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  // A failed parse gives a discarded value, which compares neither equal nor unequal to
+  // anything, so it is tested for first.
+  if (identity.is_discarded() || !identity.contains("arguments")) return std::nullopt;
   try {
-    return arguments_but_sets(identity.at("arguments").get<std::vector<std::string>>()) ==
-           arguments_but_sets(trial.train_arguments());
+    return identity.at("arguments").get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception&) {
-    return false;  // arguments that are not all strings are no trial's
+    return std::nullopt;
   }
+}
+
+// Whether a run started with `arguments` is the trial's, but for the --set pairs: their effect is
+// in the config the run records, compared apart.
+bool are_arguments_of(const std::vector<std::string>& arguments, const Trial& trial) {
+  auto but_sets = [](const std::vector<std::string>& all) {
+    std::vector<std::string> kept;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (all[i] == "--set") {
+        ++i;
+      } else {
+        kept.push_back(all[i]);
+      }
+    }
+    return kept;
+  };
+  return but_sets(arguments) == but_sets(trial.train_arguments());
 }
 
 // The config this build runs the trial with.
@@ -97,14 +96,12 @@ bool has_finished(const fs::path& out, const Trial& trial) {
         directory.string(), why));
   };
   // A finished run whose settings cannot be read is refused as well: taking it as this trial
-  // could put another run's results into the aggregate. (A failed parse gives a discarded value,
-  // which compares neither equal nor unequal to anything, so it is tested for first.)
-  const nlohmann::json identity = recorded_identity(directory);
-  if (identity.is_discarded() || !identity.contains("arguments") ||
-      !identity.at("arguments").is_array()) {
+  // could put another run's results into the aggregate.
+  const auto arguments = recorded_arguments(directory);
+  if (!arguments) {
     throw refuse("whose trial.json is missing or unreadable, so its settings are unknown");
   }
-  if (!has_arguments_of(directory, trial)) {
+  if (!are_arguments_of(*arguments, trial)) {
     throw refuse("with other settings than this experiment's");
   }
   Config recorded;
@@ -134,11 +131,13 @@ std::vector<Trial> pending_trials(const std::vector<Trial>& trials, const fs::pa
 
 bool has_resumable_checkpoint(const fs::path& out, const Trial& trial) {
   const fs::path directory = out / trial.directory();
-  const fs::path path = directory / kCheckpointFileName;
-  if (!is_resumable_checkpoint(path) || !has_arguments_of(directory, trial)) return false;
+  const auto arguments = recorded_arguments(directory);
+  if (!arguments || !are_arguments_of(*arguments, trial)) return false;
+  const auto run = resumable_run(directory / kCheckpointFileName);
+  if (!run) return false;
   // A run begun with other defaults starts over rather than finish with them.
   try {
-    return config_from_json(read_training_checkpoint(path).run.at("config")) == config_of(trial);
+    return config_from_json(run->at("config")) == config_of(trial);
   } catch (const Error&) {
     return false;
   } catch (const nlohmann::json::exception&) {

@@ -152,11 +152,14 @@ TrainingCheckpoint parse_training_checkpoint(const CheckpointContents& contents,
   return checkpoint;
 }
 
-bool is_resumable_checkpoint(const std::filesystem::path& path) {
+std::optional<nlohmann::json> resumable_run(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) return std::nullopt;
   try {
-    return std::filesystem::exists(path) && !read_training_checkpoint(path).finished;
+    TrainingCheckpoint checkpoint = read_training_checkpoint(path);
+    if (checkpoint.finished) return std::nullopt;
+    return std::move(checkpoint.run);
   } catch (const Error&) {
-    return false;
+    return std::nullopt;
   }
 }
 

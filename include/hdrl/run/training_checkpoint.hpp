@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "hdrl/agent.hpp"
@@ -54,8 +55,9 @@ TrainingCheckpoint read_training_checkpoint(const std::filesystem::path& path);
 TrainingCheckpoint parse_training_checkpoint(const CheckpointContents& contents,
                                              const std::string& source);
 
-// Whether `path` holds a whole checkpoint of a run that has not finished: one to resume.
-bool is_resumable_checkpoint(const std::filesystem::path& path);
+// The caller's description of the run that `path` holds, if it is a whole checkpoint of a run
+// that has not finished (one to resume); nothing otherwise.
+std::optional<nlohmann::json> resumable_run(const std::filesystem::path& path);
 
 // Restores an agent made with the run's algorithm, config, sizes and seed. Throws hdrl::Error
 // for state of another shape; the agent is then half-loaded and must be discarded.
