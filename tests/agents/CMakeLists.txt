@@ -5,12 +5,13 @@ hdrl_test(agent_layering_test layering_test.cpp)
 hdrl_test(step_schedule_test step_schedule_test.cpp)
 hdrl_test(algorithms_test algorithms_test.cpp)
 
-# The DQN baselines. Only dqn_agent_test compiles against LibTorch (the Double-DQN target and
-# the gradient clipping on tensors of their own) and links the agent itself; dqn_run_test goes through make_agent and the
-# hdrl command, which load the DQN plugin.
+# The DQN baselines. Only dqn_agent_test compiles against LibTorch (the Double-DQN target, the
+# gradient clipping and the one-hot first layer on tensors of their own) and links the agent
+# itself; dqn_run_test goes through make_agent and the hdrl command, which load the DQN plugin.
 hdrl_test(dqn_config_test dqn_config_test.cpp)
 if(HDRL_WITH_TORCH)
-  hdrl_test(dqn_agent_test dqn_agent_test.cpp dqn_target_test.cpp gradient_clipping_test.cpp)
+  hdrl_test(dqn_agent_test dqn_agent_test.cpp dqn_target_test.cpp gradient_clipping_test.cpp
+            one_hot_layer_test.cpp)
   target_link_libraries(dqn_agent_test PRIVATE hdrl_dqn torch)
   target_include_directories(dqn_agent_test PRIVATE ${PROJECT_SOURCE_DIR}/src/agents/dqn)
   # LibTorch defines _GLIBCXX_USE_CXX11_ABI, which the shared precompiled headers were built

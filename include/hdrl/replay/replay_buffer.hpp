@@ -54,6 +54,9 @@ class ReplayBuffer {
   int size() const { return size_; }
   int capacity() const { return capacity_; }
   bool masks_all_ones() const { return mask_prob_ >= 1.0; }
+  // Every observation stored so far was one-hot (ObservationRows), as DeepSea's are. The newest
+  // transition's s' is not stored yet, so a minibatch may still hold a row that is not.
+  bool observations_one_hot() const { return !states_.dense() && !next_states_apart_.dense(); }
   // Transition i's mask (0 <= i < size(), in storage order), for inspection.
   std::vector<std::uint8_t> mask(int i) const;
   // The bytes that the observations' storage holds.

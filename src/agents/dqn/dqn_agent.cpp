@@ -16,11 +16,14 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <variant>
 
 #include "double_dqn_target.hpp"
 #include "gradient_clipping.hpp"
 #include "hdrl/agents/agent_support.hpp"
 #include "hdrl/error.hpp"
+#include "hdrl/replay/observation_rows.hpp"
+#include "one_hot_layer.hpp"
 
 namespace hdrl {
 namespace {
@@ -45,6 +48,15 @@ void keep_freed_memory_in_process() {
   static_cast<void>(done);
 }
 
+// A minibatch's one-hot rows as one_hot_layer takes them.
+struct OneHotRows {
+  torch::Tensor columns;  // [B] int64, -1 where the row is all +0
+  torch::Tensor values;   // [B] float
+};
+
+// A minibatch's observations as the first layer takes them: a dense [B, n], or one-hot rows.
+using LayerInput = std::variant<torch::Tensor, OneHotRows>;
+
 // k MLPs of one shape, each layer's weights stacked as [k, in, out] so that one batched matrix
 // product (baddbmm) runs that layer of all k networks at once: no loop over the networks.
 class StackedMlp {
@@ -65,12 +77,12 @@ class StackedMlp {
     }
   }
 
-  // All k networks on the same B rows x [B, n]: Q-values [k, B, m].
-  torch::Tensor forward(const torch::Tensor& x) const {
-    torch::Tensor h = x.expand({weights_.front().size(0), x.size(0), x.size(1)});
-    for (std::size_t l = 0; l < weights_.size(); ++l) {
+  // All k networks on the same B rows: Q-values [k, B, m].
+  torch::Tensor forward(const LayerInput& x) const {
+    torch::Tensor h = std::visit([this](const auto& rows) { return first_layer(rows); }, x);
+    for (std::size_t l = 1; l < weights_.size(); ++l) {
+      h.relu_();
       h = torch::baddbmm(biases_[l], h, weights_[l]);
-      if (l + 1 < weights_.size()) h.relu_();
     }
     return h;
   }
@@ -166,6 +178,14 @@ class StackedMlp {
  private:
   StackedMlp() = default;
 
+  torch::Tensor first_layer(const torch::Tensor& x) const {
+    return torch::baddbmm(biases_[0], x.expand({weights_[0].size(0), x.size(0), x.size(1)}),
+                          weights_[0]);
+  }
+  torch::Tensor first_layer(const OneHotRows& x) const {
+    return one_hot_layer(weights_[0], biases_[0], x.columns, x.values);
+  }
+
   std::vector<torch::Tensor> weights_;      // layer l: [k, in_l, out_l]
   std::vector<torch::Tensor> biases_;       // layer l: [k, 1, out_l]
   std::vector<torch::Tensor> activations_;  // layer l: [1, out_l], forward_member's scratch
@@ -184,7 +204,32 @@ torch::Tensor view_of(const float* data, at::IntArrayRef sizes) {
   return torch::from_blob(const_cast<float*>(data), sizes);
 }
 
+OneHotRows one_hot_rows_of_size(std::int64_t batch) {
+  return {.columns = torch::empty({batch}, torch::kInt64), .values = torch::empty({batch})};
+}
+
+// Writes the rows' one-hot entries into `entries`; false if a row is not one-hot.
+bool read_one_hot_rows(const RowMatrix& rows, OneHotRows& entries) {
+  auto* columns = entries.columns.data_ptr<std::int64_t>();
+  auto* values = entries.values.data_ptr<float>();
+  for (Eigen::Index row = 0; row < rows.rows(); ++row) {
+    const std::optional<OneHotEntry> entry =
+        one_hot_entry({rows.row(row).data(), static_cast<std::size_t>(rows.cols())});
+    if (!entry) return false;
+    columns[row] = entry->column;
+    values[row] = entry->value;
+  }
+  return true;
+}
+
 }  // namespace
+
+at::Tensor one_hot_layer(const at::Tensor& weights, const at::Tensor& biases,
+                         const at::Tensor& columns, const at::Tensor& values) {
+  // A row of zeros gathers row 0 and scales it by its value, 0.
+  const at::Tensor rows = weights.index_select(1, columns.clamp_min(0));
+  return rows * values.view({1, -1, 1}) + biases;
+}
 
 at::Tensor double_dqn_targets(const at::Tensor& next_online_q, const at::Tensor& next_target_q,
                               const at::Tensor& rewards, const at::Tensor& not_terminated,
@@ -215,7 +260,9 @@ struct DqnAgent::Networks {
       : online(config.ensemble_size, sizes, generator, true),
         target(online.frozen_copy()),
         optimizer(online.parameters(), torch::optim::AdamOptions(config.learning_rate)),
-        actions(torch::empty({config.batch_size}, torch::kInt64)) {
+        actions(torch::empty({config.batch_size}, torch::kInt64)),
+        one_hot_states(one_hot_rows_of_size(config.batch_size)),
+        one_hot_next_states(one_hot_rows_of_size(config.batch_size)) {
     // Osband et al. 2018: Q = f_theta + beta * p with p a fixed random network of the same shape.
     if (config.prior_scale > 0) prior.emplace(config.ensemble_size, sizes, generator, false);
   }
@@ -225,6 +272,8 @@ struct DqnAgent::Networks {
   std::optional<StackedMlp> prior;
   torch::optim::Adam optimizer;
   torch::Tensor actions;  // [B] int64: the minibatch's actions as gather indices
+  OneHotRows one_hot_states;
+  OneHotRows one_hot_next_states;
 };
 
 DqnAgent::DqnAgent(const Config& config, int observation_size, int action_count, std::uint64_t seed)
@@ -262,9 +311,18 @@ void DqnAgent::learn() {
   const std::int64_t members = config.ensemble_size;
   Networks& nets = *networks_;
   sample_minibatch(minibatch_);
-  const torch::Tensor states = view_of(minibatch_.states.data(), {batch, observation_size()});
-  const torch::Tensor next_states =
-      view_of(minibatch_.next_states.data(), {batch, observation_size()});
+  // Only while the replay holds one-hot rows (DeepSea's) does the first layer gather them, so
+  // that a task whose replay went dense keeps the dense product at every update (a Chain
+  // minibatch can be all one-hot by chance: its first state's thermometer is).
+  const bool one_hot = replay().observations_one_hot() &&
+                       read_one_hot_rows(minibatch_.states, nets.one_hot_states) &&
+                       read_one_hot_rows(minibatch_.next_states, nets.one_hot_next_states);
+  const LayerInput states =
+      one_hot ? LayerInput{nets.one_hot_states}
+              : LayerInput{view_of(minibatch_.states.data(), {batch, observation_size()})};
+  const LayerInput next_states =
+      one_hot ? LayerInput{nets.one_hot_next_states}
+              : LayerInput{view_of(minibatch_.next_states.data(), {batch, observation_size()})};
   const torch::Tensor rewards = view_of(minibatch_.rewards.data(), {batch});
   const torch::Tensor not_terminated =
       1.0F -
