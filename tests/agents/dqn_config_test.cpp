@@ -83,6 +83,20 @@ TEST(ZooConfigs, AreValidForEveryDqnAlgorithmAndLeaveTheEnsemblesGreedy) {
   EXPECT_EQ(files, 8);
 }
 
+// configs/bsuite/boot_dqn.toml: bsuite's bootstrapped DQN, a valid BDQN config with prior networks.
+TEST(BsuiteConfig, GivesBdqnTwentyNetworksWithPriorsAndHalfMasks) {
+  Config config = preset_for("bdqn");
+  apply_toml_file(config,
+                  std::filesystem::path(HDRL_SOURCE_DIR) / "configs" / "bsuite" / "boot_dqn.toml",
+                  {.selected = "bdqn", .known = all_algorithms()});
+  EXPECT_NO_THROW(validate(config));
+  EXPECT_EQ(config.ensemble_size, 20);
+  EXPECT_EQ(config.hidden_sizes, (std::vector<int>{50, 50}));
+  EXPECT_EQ(config.prior_scale, 3.0);
+  EXPECT_EQ(config.mask_prob, 0.5);
+  EXPECT_EQ(config.target_sync, 4);
+}
+
 TEST(DdqnConfig, ReadsHiddenSizesFromSetAndToml) {
   Config config = preset_for("ddqn");
   apply_assignment(config, "hidden_sizes=64, 32,16");
