@@ -155,13 +155,14 @@ def family_of(experiment):
     return envs_of(experiment)[0].rsplit("-", 1)[0]
 
 
-def by_algo_over_size(experiment):
+def lines_over_size(experiment):
+    """Each variant's and algorithm's groups in order of N, one line each, with its label."""
     lines = defaultdict(list)
     for group in experiment["groups"]:
-        lines[group["algo"]].append(group)
+        lines[(group["variant"], group["algo"])].append(group)
     for groups in lines.values():
         groups.sort(key=size_of)
-    return lines
+    return [(label(groups[0], experiment), groups) for groups in lines.values()]
 
 
 def tick_every_size(experiment, axes):
@@ -186,17 +187,17 @@ def plot_solved_vs_size(experiment, path, x_label, log_log=False):
     """Seeds solved, and the episode that solved them, against N. On log-log axes a polynomial
     cost is a straight line, whose fitted exponent the legend gives; an exponential one bends up."""
     fig, (solved_ax, episode_ax) = plt.subplots(1, 2, figsize=(11, 4))
-    for algo, groups in by_algo_over_size(experiment).items():
+    for name, groups in lines_over_size(experiment):
         sizes = [size_of(g) for g in groups]
-        kind = "--" if algo in DQN else "-"
-        solved_ax.plot(sizes, [100 * metric(g, "solved")["mean"] for g in groups], "o" + kind,
-                       label=algo.upper())
+        kind = "o" + style(groups[0])
+        solved_ax.plot(sizes, [100 * metric(g, "solved")["mean"] for g in groups], kind,
+                       label=name)
         points = [(size_of(g), metric(g, "solved_episode")["mean"]) for g in groups
                   if metric(g, "solved_episode")]
         if points:
             exponent = fitted_exponent(points) if log_log else None
-            name = algo.upper() if exponent is None else f"{algo.upper()} (~N^{exponent:.1f})"
-            episode_ax.plot(*zip(*points), "o" + kind, label=name)
+            episode_ax.plot(*zip(*points), kind,
+                            label=name if exponent is None else f"{name} (~N^{exponent:.1f})")
     if log_log:
         for ax in (solved_ax, episode_ax):
             ax.set_xscale("log")
@@ -210,13 +211,13 @@ def plot_solved_vs_size(experiment, path, x_label, log_log=False):
 
 def plot_chain_cost(experiment, path):
     fig, (reward_ax, time_ax) = plt.subplots(1, 2, figsize=(11, 4))
-    for algo, groups in by_algo_over_size(experiment).items():
+    for name, groups in lines_over_size(experiment):
         lengths = [size_of(g) for g in groups]
-        kind = "o--" if algo in DQN else "o-"
+        kind = "o" + style(groups[0])
         reward_ax.plot(lengths, [metric(g, "cumulative_return")["mean"] for g in groups], kind,
-                       label=algo.upper())
+                       label=name)
         time_ax.plot(lengths, [1e3 * metric(g, "seconds_per_episode")["mean"] for g in groups],
-                     kind, label=algo.upper())
+                     kind, label=name)
     reward_ax.set_ylabel("cumulative reward until the run ended")
     time_ax.set_ylabel("time per episode, ms")
     time_ax.set_yscale("log")
