@@ -190,13 +190,13 @@ def plot_solved_vs_size(experiment, path, x_label, log_log=False):
     for name, groups in lines_over_size(experiment):
         sizes = [size_of(g) for g in groups]
         kind = "o" + style(groups[0])
-        solved_ax.plot(sizes, [100 * metric(g, "solved")["mean"] for g in groups], kind,
-                       label=name)
+        (line,) = solved_ax.plot(sizes, [100 * metric(g, "solved")["mean"] for g in groups], kind,
+                                 label=name)
         points = [(size_of(g), metric(g, "solved_episode")["mean"]) for g in groups
                   if metric(g, "solved_episode")]
-        if points:
+        if points:  # in the line's colour, which a line with nothing solved would shift
             exponent = fitted_exponent(points) if log_log else None
-            episode_ax.plot(*zip(*points), kind,
+            episode_ax.plot(*zip(*points), kind, color=line.get_color(),
                             label=name if exponent is None else f"{name} (~N^{exponent:.1f})")
     if log_log:
         for ax in (solved_ax, episode_ax):
