@@ -4,10 +4,10 @@ threshold: the first episode whose 20-episode average return (over 20 whole epis
 kAverageWindow) is at least the environment's threshold, and the environment steps taken by
 then. Prints a Markdown table, one row per variant, algorithm and environment: each seed's
 "episode (steps)" or "never", how many seeds reached it (within --within's steps, where
-given; a seed that never did shows its best, within the budget), and the median steps of
-those that did. --plot draws the same as one panel per
-environment: each seed's steps as a dot, the median as a bar, a seed that never reached it as
-a cross at the right-hand edge. --evaluations reads the trials' greedy evaluations
+given; a seed that never did shows its best, within the budget), and the median episode and
+steps of those that did. --plot draws the same with one column per environment, episodes
+above and environment steps below: each seed as a dot, the median as a bar, a seed that never
+reached it as a cross at the right-hand edge. --evaluations reads the trials' greedy evaluations
 (evaluations.csv, `hdrl train --eval-every`) instead: the first evaluation whose mean return
 is at least the threshold, and the training episodes and steps by then.
 
@@ -73,8 +73,9 @@ def main():
     thresholds = pairs(args.threshold, "threshold")
     budgets = pairs(args.within, "within")
 
-    name, points_of = (("evaluations.csv", evaluation_points) if args.evaluations
-                       else ("episodes.csv", training_points))
+    name, points_of, episodes_column = (
+        ("evaluations.csv", evaluation_points, "episodes") if args.evaluations
+        else ("episodes.csv", training_points, "episode"))
     groups = {}
     for results_file in sorted((args.directory / "trials").glob(f"*/*/*/seed-*/{name}")):
         variant, algo, env, seed = results_file.parts[-5:-1]
@@ -85,29 +86,32 @@ def main():
         points = points_of(rows)
         budget = budgets.get(env)
         within = [value for _, steps, value in points if budget is None or steps <= budget]
+        run = ((int(rows[-1][episodes_column]), int(rows[-1]["total_steps"])) if rows
+               else (0, 0))
         groups.setdefault((variant, algo, env), []).append(
-            (int(seed.removeprefix("seed-")), first_reach(points, thresholds[env]),
-             int(rows[-1]["total_steps"]) if rows else 0, max(within, default=None)))
+            (int(seed.removeprefix("seed-")), first_reach(points, thresholds[env]), run,
+             max(within, default=None)))
     if not groups:
         raise SystemExit(f"no {name} under {args.directory / 'trials'} of the "
                          f"environments {', '.join(thresholds)}")
 
     measure = "greedy evaluation's mean" if args.evaluations else "20-episode average"
     print(f"| variant | algorithm | environment | threshold ({measure}) | first reached, per "
-          "seed: episode (steps) | seeds that reached it | median steps |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
+          "seed: episode (steps) | seeds that reached it | median episode | median steps |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for (variant, algo, env), trials in groups.items():
         trials.sort()
         budget = budgets.get(env)
-        reached = [hit[1] for _, hit, _, _ in trials
+        reached = [hit for _, hit, _, _ in trials
                    if hit and (budget is None or hit[1] <= budget)]
         per_seed = ", ".join(cell(hit, best) for _, hit, _, best in trials)
         count = f"{len(reached)} of {len(trials)}"
         if budget is not None:
             count += f" within {budget:g} steps"
-        median = f"{statistics.median(reached):g}" if reached else "-"
+        medians = " | ".join(f"{statistics.median(hit[index] for hit in reached):g}"
+                             if reached else "-" for index in (0, 1))
         print(f"| {variant} | {algo} | {env} | {thresholds[env]:g} | {per_seed} | {count} "
-              f"| {median} |")
+              f"| {medians} |")
     if args.plot:
         plot(groups, thresholds, measure, args.plot)
 
@@ -119,27 +123,32 @@ def plot(groups, thresholds, measure, path):
     import matplotlib.pyplot as plt
 
     envs = list(dict.fromkeys(env for _, _, env in groups))
-    fig, axes = plt.subplots(1, len(envs), figsize=(5.5 * len(envs), 0.6 * len(groups) + 1.5),
+    rows_per_env = max(sum(1 for _, _, group_env in groups if group_env == env) for env in envs)
+    fig, axes = plt.subplots(2, len(envs), figsize=(5.5 * len(envs), 1.2 * rows_per_env + 3),
                              squeeze=False)
-    for ax, env in zip(axes[0], envs):
+    for column, env in enumerate(envs):
         rows = [(f"{algo.upper()} {variant}", trials)
                 for (variant, algo, group_env), trials in groups.items() if group_env == env]
-        # The longest run's steps: a seed that never reached the threshold ran at most that long.
-        edge = max(steps_run for _, trials in rows for _, _, steps_run, _ in trials)
-        for y, (name, trials) in enumerate(rows):
-            steps = [hit[1] for _, hit, _, _ in trials if hit]
-            if steps:
-                ax.barh(y, statistics.median(steps), color="tab:blue", alpha=0.3)
-                ax.plot(steps, [y] * len(steps), "o", color="tab:blue")
-            never = sum(1 for _, hit, _, _ in trials if not hit)
-            if never:
-                ax.plot([edge], [y], "x", color="tab:red", markersize=9)
-                ax.annotate(f"{never} never", (edge, y), textcoords="offset points",
-                            xytext=(-8, 8), ha="right", color="tab:red")
-        ax.set_yticks(range(len(rows)), [name for name, _ in rows])
-        ax.set_xlim(0, edge * 1.05)
-        ax.set_xlabel("environment steps to first reach it (x: never)")
-        ax.set_title(f"{env}: {measure} >= {thresholds[env]:g}")
+        # (hit, run) index 0 counts episodes, 1 environment steps.
+        for index, unit in enumerate(("episodes", "environment steps")):
+            ax = axes[index][column]
+            # The longest run: a seed that never reached the threshold ran at most that long.
+            edge = max(run[index] for _, trials in rows for _, _, run, _ in trials)
+            for y, (name, trials) in enumerate(rows):
+                reached = [hit[index] for _, hit, _, _ in trials if hit]
+                if reached:
+                    ax.barh(y, statistics.median(reached), color="tab:blue", alpha=0.3)
+                    ax.plot(reached, [y] * len(reached), "o", color="tab:blue")
+                never = sum(1 for _, hit, _, _ in trials if not hit)
+                if never:
+                    ax.plot([edge], [y], "x", color="tab:red", markersize=9)
+                    ax.annotate(f"{never} never", (edge, y), textcoords="offset points",
+                                xytext=(-8, 8), ha="right", color="tab:red")
+            ax.set_yticks(range(len(rows)), [name for name, _ in rows])
+            ax.set_xlim(0, edge * 1.05)
+            ax.set_ylim(-0.6, len(rows) - 0.2)  # room above the top row for its label
+            ax.set_xlabel(f"{unit} to first reach it (x: never)")
+            ax.set_title(f"{env}: {measure} >= {thresholds[env]:g}")
     fig.tight_layout()
     fig.savefig(path, dpi=100)
 

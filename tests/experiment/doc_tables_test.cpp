@@ -167,7 +167,7 @@ TEST_F(DocTables, FirstReachFindsTheFirstWholeWindowAtTheThresholdAndCountsTheBu
   const auto lines = table("first_reach.py", "--threshold Chain-10=5 --within Chain-10=100");
   ASSERT_EQ(lines.size(), 3U);
   const auto cells = cells_of(lines[2]);
-  ASSERT_EQ(cells.size(), 7U);
+  ASSERT_EQ(cells.size(), 8U);
   EXPECT_EQ(cells[4], "20 (140), never");
   EXPECT_EQ(cells[5], "0 of 2 within 100 steps");  // 140 steps is past the budget
   const auto generous = table("first_reach.py", fmt::format("--threshold Chain-10=5 --plot '{}'",
@@ -176,7 +176,8 @@ TEST_F(DocTables, FirstReachFindsTheFirstWholeWindowAtTheThresholdAndCountsTheBu
   // Without a budget, the seed that never reached it shows its best 20-episode average.
   EXPECT_EQ(cells_of(generous[2])[4], "20 (140), never (best 0)");
   EXPECT_EQ(cells_of(generous[2])[5], "1 of 2");
-  EXPECT_EQ(cells_of(generous[2])[6], "140");
+  EXPECT_EQ(cells_of(generous[2])[6], "20");  // median episode
+  EXPECT_EQ(cells_of(generous[2])[7], "140");  // median steps
   EXPECT_GT(fs::file_size(dir_ / "reach.png"), 1000U);
 }
 
