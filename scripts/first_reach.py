@@ -5,9 +5,9 @@ kAverageWindow) is at least the environment's threshold, and the environment ste
 then. Prints a Markdown table, one row per variant, algorithm and environment: each seed's
 "episode (steps)" or "never", how many seeds reached it (within --within's steps, where
 given; a seed that never did shows its best, within the budget), and the median episode and
-steps of those that did. --plot draws the same with one column per environment, episodes
-above and environment steps below: each seed as a dot, the median as a bar, a seed that never
-reached it as a cross at the right-hand edge. --evaluations reads the trials' greedy evaluations
+steps of those that did. --plot draws the same with one row per environment, episodes on the
+left and environment steps on the right: each seed as a dot, the median as a bar, a seed that
+never reached it as a cross at the right-hand edge. --evaluations reads the trials' greedy evaluations
 (evaluations.csv, `hdrl train --eval-every`) instead: the first evaluation whose mean return
 is at least the threshold, and the training episodes and steps by then.
 
@@ -123,30 +123,37 @@ def plot(groups, thresholds, measure, path):
     import matplotlib.pyplot as plt
 
     envs = list(dict.fromkeys(env for _, _, env in groups))
-    rows_per_env = max(sum(1 for _, _, group_env in groups if group_env == env) for env in envs)
-    fig, axes = plt.subplots(2, len(envs), figsize=(5.5 * len(envs), 1.2 * rows_per_env + 3),
-                             squeeze=False)
-    for column, env in enumerate(envs):
-        rows = [(f"{algo.upper()} {variant}", trials)
-                for (variant, algo, group_env), trials in groups.items() if group_env == env]
-        # (hit, run) index 0 counts episodes, 1 environment steps.
-        for index, unit in enumerate(("episodes", "environment steps")):
-            ax = axes[index][column]
+    rows_of = {env: [(f"{algo.upper()} {variant}", trials)
+                     for (variant, algo, group_env), trials in groups.items() if group_env == env]
+               for env in envs}
+    fig, axes = plt.subplots(len(envs), 2, squeeze=False, figsize=(
+        11, sum(0.45 * len(rows) + 1.6 for rows in rows_of.values())),
+        gridspec_kw={"height_ratios": [len(rows) + 2 for rows in rows_of.values()]})
+    for env, panels in zip(envs, axes):
+        rows = rows_of[env]
+        # (hit, run) index 0 counts episodes, 1 environment steps; steps span decades across
+        # algorithms (a 2000-step episode against a 20-step one), so their axis is logarithmic.
+        for index, (ax, unit) in enumerate(zip(panels, ("episodes", "environment steps"))):
             # The longest run: a seed that never reached the threshold ran at most that long.
             edge = max(run[index] for _, trials in rows for _, _, run, _ in trials)
+            hits = [hit[index] for _, trials in rows for _, hit, _, _ in trials if hit]
+            low = 0 if index == 0 else min(hits + [edge]) / 2
             for y, (name, trials) in enumerate(rows):
                 reached = [hit[index] for _, hit, _, _ in trials if hit]
                 if reached:
-                    ax.barh(y, statistics.median(reached), color="tab:blue", alpha=0.3)
+                    ax.barh(y, statistics.median(reached) - low, left=low, color="tab:blue",
+                            alpha=0.3)
                     ax.plot(reached, [y] * len(reached), "o", color="tab:blue")
                 never = sum(1 for _, hit, _, _ in trials if not hit)
                 if never:
                     ax.plot([edge], [y], "x", color="tab:red", markersize=9)
                     ax.annotate(f"{never} never", (edge, y), textcoords="offset points",
-                                xytext=(-8, 8), ha="right", color="tab:red")
-            ax.set_yticks(range(len(rows)), [name for name, _ in rows])
-            ax.set_xlim(0, edge * 1.05)
-            ax.set_ylim(-0.6, len(rows) - 0.2)  # room above the top row for its label
+                                xytext=(-8, 5), ha="right", color="tab:red")
+            if index == 1:
+                ax.set_xscale("log")
+            ax.set_xlim(low, edge * 1.15)
+            ax.set_yticks(range(len(rows)), [name for name, _ in rows] if index == 0 else [])
+            ax.set_ylim(len(rows) - 0.5, -0.9)  # the first row on top, room above it
             ax.set_xlabel(f"{unit} to first reach it (x: never)")
             ax.set_title(f"{env}: {measure} >= {thresholds[env]:g}")
     fig.tight_layout()
