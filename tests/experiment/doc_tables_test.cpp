@@ -176,7 +176,7 @@ TEST_F(DocTables, FirstReachFindsTheFirstWholeWindowAtTheThresholdAndCountsTheBu
   // Without a budget, the seed that never reached it shows its best 20-episode average.
   EXPECT_EQ(cells_of(generous[2])[4], "20 (140), never (best 0)");
   EXPECT_EQ(cells_of(generous[2])[5], "1 of 2");
-  EXPECT_EQ(cells_of(generous[2])[6], "20");  // median episode
+  EXPECT_EQ(cells_of(generous[2])[6], "20");   // median episode
   EXPECT_EQ(cells_of(generous[2])[7], "140");  // median steps
   EXPECT_GT(fs::file_size(dir_ / "reach.png"), 1000U);
 }
