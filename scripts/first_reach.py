@@ -7,9 +7,9 @@ then. Prints a Markdown table, one row per variant, algorithm and environment: e
 given; a seed that never did shows its best, within the budget), and the median episode and
 steps of those that did. --plot draws the same with one row per environment, episodes on the
 left and environment steps on the right: each seed as a dot, the median as a bar, a seed that
-never reached it as a cross at the right-hand edge. --evaluations reads the trials' greedy evaluations
-(evaluations.csv, `hdrl train --eval-every`) instead: the first evaluation whose mean return
-is at least the threshold, and the training episodes and steps by then.
+never reached it as a cross at the right-hand edge. --evaluations reads the trials' greedy
+evaluations (evaluations.csv, `hdrl train --eval-every`) instead: the first evaluation whose
+mean return is at least the threshold, and the training episodes and steps by then.
 
 usage: first_reach.py DIR --threshold ENV=RETURN [--threshold ...] [--within ENV=STEPS ...]
                       [--evaluations] [--plot FILE.png]
