@@ -50,33 +50,54 @@ void PhasorEncoder::encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix&
   // resizing it between the two would allocate on every call.
   if (phases_.rows() < rows) phases_.resize(rows, d);
   auto phases = phases_.topRows(rows);
-  if (has_one_nonzero_at_most_per_row(states)) {
-    scale_nonzero_rows(states, phases);
-  } else {
+  if (!scale_nonzero_rows(states, phases)) {
     kernels().assign_product(writable_view_of(phases), view_of(states), view_of(theta_));
   }
   features.resize(rows, 2 * d);
   kernels().phasor_features(view_of(phases), bias_.data(), writable_view_of(features));
 }
 
-bool PhasorEncoder::has_one_nonzero_at_most_per_row(const Eigen::Ref<const RowMatrix>& states) {
-  return ((states.array() != 0.0F).rowwise().count() <= 1).all();
+namespace {
+
+// The index of values' first entry from `from` on that is not 0, or size if there is none.
+// Blocks of kBlock entries are compared as vectors, and only the block that holds it entry by
+// entry: the scan of a row is most of a one-hot minibatch's encoding.
+Eigen::Index first_nonzero(const float* values, Eigen::Index size, Eigen::Index from) {
+  constexpr Eigen::Index kBlock = 16;
+  Eigen::Index start = from;
+  for (; start + kBlock <= size; start += kBlock) {
+    if ((Eigen::Map<const Eigen::Array<float, kBlock, 1>>(values + start) != 0.0F).any()) break;
+  }
+  const float* found =
+      std::find_if(values + start, values + size, [](float v) { return v != 0.0F; });
+  return found - values;
 }
+
+}  // namespace
 
 // With one nonzero v at j, every term of the product but v * Theta_j is an exact zero, so the
 // phases are v * Theta_j bit for bit whatever order the product sums in: a one-hot (DeepSea's
 // N * N cells) costs one row of Theta, not n of them. Wider patterns (Chain's thermometer) stay
-// on the blocked product, whose summation order a row-by-row sum would not reproduce.
-// "Nonzero" is `!= 0` here as in the count above, so a NaN is the row's nonzero entry and its
-// phases come out NaN, as the product's would.
-void PhasorEncoder::scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states,
+// on the blocked product, whose summation order a row-by-row sum would not reproduce: the first
+// row with a second nonzero ends the pass (a dense observation's first row, after a few entries),
+// and the product overwrites what it wrote. One scan of each row decides and writes, so that a
+// minibatch of DeepSea-50's 2500-cell rows is read once.
+// "Nonzero" is `!= 0`, so a NaN is the row's nonzero entry and its phases come out NaN, as the
+// product's would.
+bool PhasorEncoder::scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states,
                                        Eigen::Ref<RowMatrix> phases) const {
-  phases.setZero();
+  const Eigen::Index size = states.cols();
   for (Eigen::Index b = 0; b < states.rows(); ++b) {
-    const auto row = states.row(b);
-    const auto nonzero = std::find_if(row.begin(), row.end(), [](float v) { return v != 0.0F; });
-    if (nonzero != row.end()) phases.row(b) = *nonzero * theta_.row(nonzero - row.begin());
+    const float* row = states.row(b).data();
+    const Eigen::Index nonzero = first_nonzero(row, size, 0);
+    if (nonzero == size) {
+      phases.row(b).setZero();
+      continue;
+    }
+    if (first_nonzero(row, size, nonzero + 1) != size) return false;
+    phases.row(b) = row[nonzero] * theta_.row(nonzero);
   }
+  return true;
 }
 
 void PhasorEncoder::save(ByteWriter& out) const {

@@ -36,8 +36,9 @@ class PhasorEncoder {
   void load(ByteReader& in);
 
  private:
-  static bool has_one_nonzero_at_most_per_row(const Eigen::Ref<const RowMatrix>& states);
-  void scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states,
+  // phases = states Theta when every row has one nonzero at most; false, phases partly written,
+  // when a row has more.
+  bool scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states,
                           Eigen::Ref<RowMatrix> phases) const;
 
   RowMatrix theta_;
