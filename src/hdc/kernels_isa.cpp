@@ -7,6 +7,7 @@
 #endif
 
 #include <algorithm>
+#include <array>
 
 #include "hdrl/hdc/kernels.hpp"
 #include "kernel_paths.hpp"
@@ -60,6 +61,105 @@ void assign_product(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
   map(out).noalias() = map(a) * map(b);
 }
 
+#if defined(__AVX512F__)
+// The step's other products are skinny: k*m = 20 outputs a row over 2D = 4000 inputs, and an
+// update of k rows from a run of about B/2 samples. Eigen's general product packs both operands
+// into panels on every call, which at these shapes costs as much as the multiply-adds, so with
+// AVX-512's 32 registers these kernels read the rows where they lie: in a b^T both operands run
+// along the inner dimension, and a block of 4 x 4 outputs accumulates in 16 vectors of kLanes.
+// Every output's sum runs in the same order wherever its operands lie. With AVX2's 16 registers
+// the blocks that fit gained nothing over Eigen's product, which the narrower paths keep.
+constexpr Eigen::Index kLanes = 16;
+using Lanes = Eigen::Array<float, kLanes, 1>;
+using Index = Eigen::Index;
+
+Lanes whole_lanes(const float* p) { return Eigen::Map<const Lanes>(p); }
+
+// A row's last, partial vector: `count` values and zeros, which add nothing to a sum.
+Lanes partial_lanes(const float* p, Index count) {
+  Lanes v = Lanes::Zero();
+  v.head(count) = Eigen::Map<const Eigen::ArrayXf>(p, count);
+  return v;
+}
+
+float sum_of_lanes(const Lanes& v) {
+  const Eigen::Array<float, 8, 1> halves = v.head<8>() + v.tail<8>();
+  const Eigen::Array<float, 4, 1> quarters = halves.head<4>() + halves.tail<4>();
+  return (quarters[0] + quarters[2]) + (quarters[1] + quarters[3]);
+}
+
+// out[row..row+Rows, col..col+Cols] = the dot products of a's rows with b's.
+template <int Rows, int Cols>
+void dot_block(MatrixView out, ConstMatrixView a, ConstMatrixView b, Index row, Index col) {
+  std::array<std::array<Lanes, Cols>, Rows> sums;
+  for (auto& sums_of_row : sums) {
+    for (Lanes& sum : sums_of_row) sum.setZero();
+  }
+  const auto accumulate = [&](Index k, auto load) {
+    std::array<Lanes, Rows> left;
+    for (int i = 0; i < Rows; ++i) left[i] = load(a.data + (row + i) * a.stride + k);
+    for (int j = 0; j < Cols; ++j) {
+      const Lanes right = load(b.data + (col + j) * b.stride + k);
+      for (int i = 0; i < Rows; ++i) sums[i][j] += left[i] * right;
+    }
+  };
+  const Index whole = a.cols - a.cols % kLanes;
+  for (Index k = 0; k < whole; k += kLanes) accumulate(k, whole_lanes);
+  if (whole < a.cols) {
+    accumulate(whole, [&](const float* p) { return partial_lanes(p, a.cols - whole); });
+  }
+  for (int i = 0; i < Rows; ++i) {
+    for (int j = 0; j < Cols; ++j) {
+      out.data[(row + i) * out.stride + col + j] = sum_of_lanes(sums[i][j]);
+    }
+  }
+}
+
+template <int Rows>
+void dot_rows(MatrixView out, ConstMatrixView a, ConstMatrixView b, Index row) {
+  Index col = 0;
+  for (; col + 4 <= b.rows; col += 4) dot_block<Rows, 4>(out, a, b, row, col);
+  for (; col + 2 <= b.rows; col += 2) dot_block<Rows, 2>(out, a, b, row, col);
+  for (; col < b.rows; ++col) dot_block<Rows, 1>(out, a, b, row, col);
+}
+
+void assign_product_transposed(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
+  Index row = 0;
+  for (; row + 4 <= a.rows; row += 4) dot_rows<4>(out, a, b, row);
+  for (; row < a.rows; ++row) dot_rows<1>(out, a, b, row);
+}
+
+// out[row..row+Rows] += a[row..row+Rows] b, a vector of kLanes columns at a time: each of b's
+// rows is read once for the block's rows.
+template <int Rows>
+void add_to_rows(MatrixView out, ConstMatrixView a, ConstMatrixView b, Index row) {
+  const auto update = [&](Index col, auto load, auto store) {
+    std::array<Lanes, Rows> sums;
+    for (int i = 0; i < Rows; ++i) sums[i] = load(out.data + (row + i) * out.stride + col);
+    for (Index l = 0; l < a.cols; ++l) {
+      const Lanes right = load(b.data + l * b.stride + col);
+      for (int i = 0; i < Rows; ++i) sums[i] += a.data[(row + i) * a.stride + l] * right;
+    }
+    for (int i = 0; i < Rows; ++i) store(sums[i], out.data + (row + i) * out.stride + col);
+  };
+  const Index whole = out.cols - out.cols % kLanes;
+  for (Index col = 0; col < whole; col += kLanes) {
+    update(col, whole_lanes, [](const Lanes& v, float* p) { Eigen::Map<Lanes>{p} = v; });
+  }
+  if (whole < out.cols) {
+    const Index count = out.cols - whole;
+    update(
+        whole, [&](const float* p) { return partial_lanes(p, count); },
+        [&](const Lanes& v, float* p) { std::copy_n(v.data(), count, p); });
+  }
+}
+
+void add_product(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
+  Index row = 0;
+  for (; row + 5 <= out.rows; row += 5) add_to_rows<5>(out, a, b, row);
+  for (; row < out.rows; ++row) add_to_rows<1>(out, a, b, row);
+}
+#else
 void assign_product_transposed(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
   map(out).noalias() = map(a) * map(b).transpose();
 }
@@ -67,6 +167,7 @@ void assign_product_transposed(MatrixView out, ConstMatrixView a, ConstMatrixVie
 void add_product(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
   map(out).noalias() += map(a) * map(b);
 }
+#endif
 
 }  // namespace
 }  // namespace hdrl
