@@ -23,35 +23,44 @@ ConstRows map(ConstMatrixView m) {
   return {m.data, m.rows, m.cols, Eigen::OuterStride<>(m.stride)};
 }
 
-// Eigen would compute a row's first and last few entries with the scalar std::cos and the rest
-// with its packets, which round differently, and where the packets begin would depend on the
-// row's address. Through blocks of fixed size every entry takes the packet code, so that each
-// feature depends on its phase alone (a fixed-size block is stored whole, without peeling for
-// alignment); a row's last, partial block is padded.
-constexpr Eigen::Index kBlock = 16;
-using PhaseBlock = Eigen::Array<float, kBlock, 1>;
+using Index = Eigen::Index;
 
+// Blocks of a fixed number of floats, which Eigen computes as whole packets: stored whole, without
+// peeling for alignment, so that each entry's result depends on its operands alone, not on where
+// a row begins. A row's last, partial block is padded with zeros.
+constexpr Index kLanes = 16;
+using Lanes = Eigen::Array<float, kLanes, 1>;
+
+Lanes whole_lanes(const float* p) { return Eigen::Map<const Lanes>(p); }
+
+// `count` values and zeros, which add nothing to a sum.
+Lanes partial_lanes(const float* p, Index count) {
+  Lanes v = Lanes::Zero();
+  v.head(count) = Eigen::Map<const Eigen::ArrayXf>(p, count);
+  return v;
+}
+
+// Eigen would compute a row's first and last few entries with the scalar std::cos and the rest
+// with its packets, which round differently; through blocks every entry takes the packet code.
 void phasor_features(ConstMatrixView phases, const float* bias, MatrixView features) {
-  using Phases = Eigen::Map<const PhaseBlock>;
-  using Features = Eigen::Map<PhaseBlock>;
-  const Eigen::Index dim = phases.cols;
-  const Eigen::Index full_blocks_end = dim - dim % kBlock;
-  for (Eigen::Index r = 0; r < phases.rows; ++r) {
+  using Features = Eigen::Map<Lanes>;
+  const Index dim = phases.cols;
+  const Index full_blocks_end = dim - dim % kLanes;
+  for (Index r = 0; r < phases.rows; ++r) {
     const float* row = phases.data + r * phases.stride;
     float* cos_phi = features.data + r * features.stride;
     float* sin_phi = cos_phi + dim;
-    for (Eigen::Index start = 0; start < full_blocks_end; start += kBlock) {
-      const PhaseBlock phi = Phases(row + start) + Phases(bias + start);
+    for (Index start = 0; start < full_blocks_end; start += kLanes) {
+      const Lanes phi = whole_lanes(row + start) + whole_lanes(bias + start);
       Features(cos_phi + start) = phi.cos();
       Features(sin_phi + start) = phi.sin();
     }
     if (full_blocks_end == dim) continue;
-    const Eigen::Index rest = dim - full_blocks_end;
-    PhaseBlock phi = PhaseBlock::Zero();
-    phi.head(rest) = Eigen::Map<const Eigen::ArrayXf>(row + full_blocks_end, rest) +
-                     Eigen::Map<const Eigen::ArrayXf>(bias + full_blocks_end, rest);
-    const PhaseBlock cosines = phi.cos();
-    const PhaseBlock sines = phi.sin();
+    const Index rest = dim - full_blocks_end;
+    const Lanes phi =
+        partial_lanes(row + full_blocks_end, rest) + partial_lanes(bias + full_blocks_end, rest);
+    const Lanes cosines = phi.cos();
+    const Lanes sines = phi.sin();
     std::copy_n(cosines.data(), rest, cos_phi + full_blocks_end);
     std::copy_n(sines.data(), rest, sin_phi + full_blocks_end);
   }
@@ -69,20 +78,8 @@ void assign_product(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
 // along the inner dimension, and a block of 4 x 4 outputs accumulates in 16 vectors of kLanes.
 // Every output's sum runs in the same order wherever its operands lie. With AVX2's 16 registers
 // the blocks that fit gained nothing over Eigen's product, which the narrower paths keep.
-constexpr Eigen::Index kLanes = 16;
-using Lanes = Eigen::Array<float, kLanes, 1>;
-using Index = Eigen::Index;
-
-Lanes whole_lanes(const float* p) { return Eigen::Map<const Lanes>(p); }
-
-// A row's last, partial vector: `count` values and zeros, which add nothing to a sum.
-Lanes partial_lanes(const float* p, Index count) {
-  Lanes v = Lanes::Zero();
-  v.head(count) = Eigen::Map<const Eigen::ArrayXf>(p, count);
-  return v;
-}
-
 float sum_of_lanes(const Lanes& v) {
+  static_assert(kLanes == 16, "the halving below is written for 16 lanes");
   const Eigen::Array<float, 8, 1> halves = v.head<8>() + v.tail<8>();
   const Eigen::Array<float, 4, 1> quarters = halves.head<4>() + halves.tail<4>();
   return (quarters[0] + quarters[2]) + (quarters[1] + quarters[3]);
