@@ -42,7 +42,9 @@ Lanes partial_lanes(const float* p, Index count) {
 
 // Eigen would compute a row's first and last few entries with the scalar std::cos and the rest
 // with its packets, which round differently; through blocks every entry takes the packet code.
-void phasor_features(ConstMatrixView phases, const float* bias, MatrixView features) {
+// GCC keeps Eigen's packet sin and cos out of line, a call for each block; flattened into the
+// loop they run a quarter faster, with the same operations and so the same values.
+__attribute__((flatten)) void phasor_features(ConstMatrixView phases, const float* bias, MatrixView features) {
   using Features = Eigen::Map<Lanes>;
   const Index dim = phases.cols;
   const Index full_blocks_end = dim - dim % kLanes;
