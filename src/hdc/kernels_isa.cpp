@@ -44,7 +44,8 @@ Lanes partial_lanes(const float* p, Index count) {
 // with its packets, which round differently; through blocks every entry takes the packet code.
 // GCC keeps Eigen's packet sin and cos out of line, a call for each block; flattened into the
 // loop they run a quarter faster, with the same operations and so the same values.
-__attribute__((flatten)) void phasor_features(ConstMatrixView phases, const float* bias, MatrixView features) {
+__attribute__((flatten)) void phasor_features(ConstMatrixView phases, const float* bias,
+                                              MatrixView features) {
   using Features = Eigen::Map<Lanes>;
   const Index dim = phases.cols;
   const Index full_blocks_end = dim - dim % kLanes;
@@ -77,7 +78,8 @@ void assign_product(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
 // update of k rows from a run of about B/2 samples. Eigen's general product packs both operands
 // into panels on every call, which at these shapes costs as much as the multiply-adds, so with
 // AVX-512's 32 registers these kernels read the rows where they lie: in a b^T both operands run
-// along the inner dimension, and a block of 4 x 4 outputs accumulates in 16 vectors of kLanes.
+// along the inner dimension, and a block of 4 x 5 outputs accumulates in 20 vectors of kLanes
+// (5 columns: k = 10 sub-models are two blocks, where blocks of 4 left a block of 2).
 // Every output's sum runs in the same order wherever its operands lie. With AVX2's 16 registers
 // the blocks that fit gained nothing over Eigen's product, which the narrower paths keep.
 float sum_of_lanes(const Lanes& v) {
@@ -117,7 +119,7 @@ void dot_block(MatrixView out, ConstMatrixView a, ConstMatrixView b, Index row, 
 template <int Rows>
 void dot_rows(MatrixView out, ConstMatrixView a, ConstMatrixView b, Index row) {
   Index col = 0;
-  for (; col + 4 <= b.rows; col += 4) dot_block<Rows, 4>(out, a, b, row, col);
+  for (; col + 5 <= b.rows; col += 5) dot_block<Rows, 5>(out, a, b, row, col);
   for (; col + 2 <= b.rows; col += 2) dot_block<Rows, 2>(out, a, b, row, col);
   for (; col < b.rows; ++col) dot_block<Rows, 1>(out, a, b, row, col);
 }
@@ -125,6 +127,7 @@ void dot_rows(MatrixView out, ConstMatrixView a, ConstMatrixView b, Index row) {
 void assign_product_transposed(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
   Index row = 0;
   for (; row + 4 <= a.rows; row += 4) dot_rows<4>(out, a, b, row);
+  for (; row + 2 <= a.rows; row += 2) dot_rows<2>(out, a, b, row);
   for (; row < a.rows; ++row) dot_rows<1>(out, a, b, row);
 }
 
