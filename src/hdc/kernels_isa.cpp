@@ -131,27 +131,48 @@ void assign_product_transposed(MatrixView out, ConstMatrixView a, ConstMatrixVie
   for (; row < a.rows; ++row) dot_rows<1>(out, a, b, row);
 }
 
-// out[row..row+Rows] += a[row..row+Rows] b, a vector of kLanes columns at a time: each of b's
-// rows is read once for the block's rows.
+// out[row..row+Rows, col..] += a[row..row+Rows] b over Vectors vectors of kLanes columns: each of
+// b's rows is read once for the block's rows, and each entry of a once for all its vectors.
+template <int Rows, int Vectors, typename Load, typename Store>
+void add_to_block(MatrixView out, ConstMatrixView a, ConstMatrixView b, Index row, Index col,
+                  Load load, Store store) {
+  std::array<std::array<Lanes, Vectors>, Rows> sums;
+  for (int i = 0; i < Rows; ++i) {
+    for (int v = 0; v < Vectors; ++v) {
+      sums[i][v] = load(out.data + (row + i) * out.stride + col + v * kLanes);
+    }
+  }
+  for (Index l = 0; l < a.cols; ++l) {
+    std::array<Lanes, Vectors> right;
+    for (int v = 0; v < Vectors; ++v) right[v] = load(b.data + l * b.stride + col + v * kLanes);
+    for (int i = 0; i < Rows; ++i) {
+      const float coefficient = a.data[(row + i) * a.stride + l];
+      for (int v = 0; v < Vectors; ++v) sums[i][v] += coefficient * right[v];
+    }
+  }
+  for (int i = 0; i < Rows; ++i) {
+    for (int v = 0; v < Vectors; ++v) {
+      store(sums[i][v], out.data + (row + i) * out.stride + col + v * kLanes);
+    }
+  }
+}
+
 template <int Rows>
 void add_to_rows(MatrixView out, ConstMatrixView a, ConstMatrixView b, Index row) {
-  const auto update = [&](Index col, auto load, auto store) {
-    std::array<Lanes, Rows> sums;
-    for (int i = 0; i < Rows; ++i) sums[i] = load(out.data + (row + i) * out.stride + col);
-    for (Index l = 0; l < a.cols; ++l) {
-      const Lanes right = load(b.data + l * b.stride + col);
-      for (int i = 0; i < Rows; ++i) sums[i] += a.data[(row + i) * a.stride + l] * right;
-    }
-    for (int i = 0; i < Rows; ++i) store(sums[i], out.data + (row + i) * out.stride + col);
-  };
+  constexpr int kVectors = 4;
+  const auto store_whole = [](const Lanes& v, float* p) { Eigen::Map<Lanes>{p} = v; };
   const Index whole = out.cols - out.cols % kLanes;
-  for (Index col = 0; col < whole; col += kLanes) {
-    update(col, whole_lanes, [](const Lanes& v, float* p) { Eigen::Map<Lanes>{p} = v; });
+  Index col = 0;
+  for (; col + kVectors * kLanes <= whole; col += kVectors * kLanes) {
+    add_to_block<Rows, kVectors>(out, a, b, row, col, whole_lanes, store_whole);
+  }
+  for (; col < whole; col += kLanes) {
+    add_to_block<Rows, 1>(out, a, b, row, col, whole_lanes, store_whole);
   }
   if (whole < out.cols) {
     const Index count = out.cols - whole;
-    update(
-        whole, [&](const float* p) { return partial_lanes(p, count); },
+    add_to_block<Rows, 1>(
+        out, a, b, row, whole, [&](const float* p) { return partial_lanes(p, count); },
         [&](const Lanes& v, float* p) { std::copy_n(v.data(), count, p); });
   }
 }
