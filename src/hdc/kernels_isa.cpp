@@ -40,33 +40,85 @@ Lanes partial_lanes(const float* p, Index count) {
   return v;
 }
 
+// Writes cos(phi) and sin(phi) at `start` of a feature row: `dim` cosines, then `dim` sines.
+void store_phasors(const Lanes& phi, float* row, Index dim, Index start) {
+  Eigen::Map<Lanes>(row + start) = phi.cos();
+  Eigen::Map<Lanes>(row + dim + start) = phi.sin();
+}
+
 // Eigen would compute a row's first and last few entries with the scalar std::cos and the rest
 // with its packets, which round differently; through blocks every entry takes the packet code.
 // GCC keeps Eigen's packet sin and cos out of line, a call for each block; flattened into the
 // loop they run a quarter faster, with the same operations and so the same values.
 __attribute__((flatten)) void phasor_features(ConstMatrixView phases, const float* bias,
                                               MatrixView features) {
-  using Features = Eigen::Map<Lanes>;
   const Index dim = phases.cols;
   const Index full_blocks_end = dim - dim % kLanes;
   for (Index r = 0; r < phases.rows; ++r) {
-    const float* row = phases.data + r * phases.stride;
-    float* cos_phi = features.data + r * features.stride;
-    float* sin_phi = cos_phi + dim;
+    const float* phase_row = phases.data + r * phases.stride;
+    float* row = features.data + r * features.stride;
     for (Index start = 0; start < full_blocks_end; start += kLanes) {
-      const Lanes phi = whole_lanes(row + start) + whole_lanes(bias + start);
-      Features(cos_phi + start) = phi.cos();
-      Features(sin_phi + start) = phi.sin();
+      store_phasors(whole_lanes(phase_row + start) + whole_lanes(bias + start), row, dim, start);
     }
     if (full_blocks_end == dim) continue;
     const Index rest = dim - full_blocks_end;
-    const Lanes phi =
-        partial_lanes(row + full_blocks_end, rest) + partial_lanes(bias + full_blocks_end, rest);
+    const Lanes phi = partial_lanes(phase_row + full_blocks_end, rest) +
+                      partial_lanes(bias + full_blocks_end, rest);
     const Lanes cosines = phi.cos();
     const Lanes sines = phi.sin();
-    std::copy_n(cosines.data(), rest, cos_phi + full_blocks_end);
-    std::copy_n(sines.data(), rest, sin_phi + full_blocks_end);
+    std::copy_n(cosines.data(), rest, row + full_blocks_end);
+    std::copy_n(sines.data(), rest, row + dim + full_blocks_end);
   }
+}
+
+using Packet = Eigen::internal::packet_traits<float>::type;
+constexpr Index kPacketSize = Eigen::internal::packet_traits<float>::size;
+
+// sum + s x, rounded as Eigen's product rounds each term: one multiply-add instruction where the
+// path has one, else a product and a sum.
+Lanes multiply_add(float s, const Lanes& x, const Lanes& sum) {
+  Lanes result;
+  const Packet scale = Eigen::internal::pset1<Packet>(s);
+  for (Index p = 0; p < kLanes; p += kPacketSize) {
+    Eigen::internal::pstoreu(
+        result.data() + p,
+        Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(x.data() + p), scale,
+                               Eigen::internal::ploadu<Packet>(sum.data() + p)));
+  }
+  return result;
+}
+
+// Rows row..row+Rows of the features, a block of phases at a time: each block of Theta's rows
+// is read once for all of them.
+template <int Rows>
+void phasor_rows_of_product(ConstMatrixView states, ConstMatrixView theta, const float* bias,
+                            MatrixView features, Index row) {
+  const Index dim = theta.cols;
+  for (Index start = 0; start < dim; start += kLanes) {
+    std::array<Lanes, Rows> phases;
+    for (Lanes& p : phases) p.setZero();
+    for (Index j = 0; j < states.cols; ++j) {
+      const Lanes theta_j = whole_lanes(theta.data + j * theta.stride + start);
+      for (int i = 0; i < Rows; ++i) {
+        phases[i] = multiply_add(states.data[(row + i) * states.stride + j], theta_j, phases[i]);
+      }
+    }
+    const Lanes offsets = whole_lanes(bias + start);
+    for (int i = 0; i < Rows; ++i) {
+      store_phasors(phases[i] + offsets, features.data + (row + i) * features.stride, dim, start);
+    }
+  }
+}
+
+// Only for fuses_product's sizes (kernels.hpp), so every block is whole.
+__attribute__((flatten)) void phasor_features_of_product(ConstMatrixView states,
+                                                         ConstMatrixView theta, const float* bias,
+                                                         MatrixView features) {
+  Index row = 0;
+  for (; row + 4 <= states.rows; row += 4) {
+    phasor_rows_of_product<4>(states, theta, bias, features, row);
+  }
+  for (; row < states.rows; ++row) phasor_rows_of_product<1>(states, theta, bias, features, row);
 }
 
 void assign_product(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
@@ -201,6 +253,7 @@ void add_product(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
 extern "C" const hdrl::KernelPath HDRL_KERNEL_PATH_SYMBOL(HDRL_KERNEL_PATH) = {
     .name = HDRL_STRINGIFY(HDRL_KERNEL_PATH),
     .phasor_features = &hdrl::phasor_features,
+    .phasor_features_of_product = &hdrl::phasor_features_of_product,
     .assign_product = &hdrl::assign_product,
     .assign_product_transposed = &hdrl::assign_product_transposed,
     .add_product = &hdrl::add_product,

@@ -46,6 +46,12 @@ void PhasorEncoder::encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix&
   }
   const Eigen::Index rows = states.rows();
   const Eigen::Index d = theta_.cols();
+  if (fuses_product(states.cols(), d)) {
+    features.resize(rows, 2 * d);
+    kernels().phasor_features_of_product(view_of(states), view_of(theta_), bias_.data(),
+                                         writable_view_of(features));
+    return;
+  }
   // One scratch for every batch size (acting's one row, training's 2B), grown and never shrunk:
   // resizing it between the two would allocate on every call.
   if (phases_.rows() < rows) phases_.resize(rows, d);

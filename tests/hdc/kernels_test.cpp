@@ -163,6 +163,35 @@ TEST_P(EveryKernelPath, ActsOnOneStateWithOneSubModelsRowsAsTheBatchProductDoes)
   }
 }
 
+TEST_P(EveryKernelPath, FusesTheEncodersProductWithThePhasorsBitForBitWhereItSaysItDoes) {
+  for (const Eigen::Index dim : {16, 2000, 6000}) {
+    for (Eigen::Index inputs = 1; fuses_product(inputs, dim); ++inputs) {
+      for (const Eigen::Index rows : {1, 7, 64}) {
+        const RowMatrix states = random_matrix(rows, inputs, 1.0, 10 + inputs);
+        const RowMatrix theta = random_matrix(inputs, dim, 3.0, 20 + inputs);
+        const Eigen::RowVectorXf bias = random_matrix(1, dim, 3.0, 30);
+        RowMatrix phases(rows, dim);
+        path().assign_product(writable_view_of(phases), view_of(states), view_of(theta));
+        RowMatrix separate(rows, 2 * dim);
+        path().phasor_features(view_of(phases), bias.data(), writable_view_of(separate));
+        RowMatrix fused(rows, 2 * dim);
+        path().phasor_features_of_product(view_of(states), view_of(theta), bias.data(),
+                                          writable_view_of(fused));
+        EXPECT_EQ(std::memcmp(fused.data(), separate.data(),
+                              sizeof(float) * static_cast<std::size_t>(fused.size())),
+                  0)
+            << inputs << " inputs, D = " << dim << ", " << rows << " rows";
+      }
+    }
+  }
+}
+
+TEST(FusedEncoding, IsChosenBelowEightInputsForWholeVectorsOfSixteenPhases) {
+  EXPECT_TRUE(fuses_product(7, 2000));
+  EXPECT_FALSE(fuses_product(8, 2000));
+  EXPECT_FALSE(fuses_product(4, 2001));
+}
+
 TEST_P(EveryKernelPath, RepeatsItsResultsBitForBitWhereverTheOperandsLie) {
   auto run_all = [&](int shift) {
     const ShiftedCopy phases(phases_, shift);

@@ -51,6 +51,11 @@ struct KernelPath {
   std::string_view name;
   // features (B x 2D) = [cos(phi) | sin(phi)], phi = phases + 1 bias: phases B x D, bias D long.
   void (*phasor_features)(ConstMatrixView phases, const float* bias, MatrixView features);
+  // The same features with phi = states theta + bias, where fuses_product(theta.rows,
+  // theta.cols) (below): bit for bit what assign_product and then phasor_features make, without
+  // writing the phases out and reading them back.
+  void (*phasor_features_of_product)(ConstMatrixView states, ConstMatrixView theta,
+                                     const float* bias, MatrixView features);
   // out = a b
   void (*assign_product)(MatrixView out, ConstMatrixView a, ConstMatrixView b);
   // out = a b^T
@@ -58,6 +63,14 @@ struct KernelPath {
   // out += a b
   void (*add_product)(MatrixView out, ConstMatrixView a, ConstMatrixView b);
 };
+
+// With fewer than 8 inputs, Eigen's product sums each phase's terms in order, one multiply-add
+// each, in every whole vector of 16 phases, which phasor_features_of_product repeats; from 8 inputs
+// on it splits the terms over two sums, and a last, partial vector it sums otherwise.
+// tests/hdc/kernels_test.cpp holds every path to this.
+constexpr bool fuses_product(std::ptrdiff_t inputs, std::ptrdiff_t dim) {
+  return inputs < 8 && dim % 16 == 0;
+}
 
 // The path in use: chosen on the first call, from HDRL_KERNELS or the CPU. Throws hdrl::Error
 // when HDRL_KERNELS names a path that this build lacks or this CPU cannot run.
