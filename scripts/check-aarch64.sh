@@ -21,7 +21,7 @@ host=(
 )
 arm64=(  # compiled libraries: their arm64 builds, beside the host's in the multiarch layout
   libfmt-dev:arm64 libtomlplusplus-dev:arm64 libgtest-dev:arm64 libgmock-dev:arm64
-  libbenchmark-dev:arm64 libbox2d-dev:arm64
+  libbenchmark-dev:arm64 libbox2d-dev:arm64 zlib1g-dev:arm64
 )
 
 missing_of() {
