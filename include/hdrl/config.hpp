@@ -56,6 +56,7 @@ struct HdcConfig {
   bool batch_encode = true;
   MaskDraw mask_draw = MaskDraw::per_transition;
   bool stacked = true;
+  bool bf16_products = false;
 
   bool operator==(const HdcConfig&) const = default;
 };

@@ -28,7 +28,9 @@ HdcAgent::HdcAgent(const Config& config, int observation_size, int action_count,
       encoder_(observation_size, config.dim, config.bias_phase, config.obs_scale, init_rng_),
       ensemble_(config.ensemble_size, action_count, config.dim, config.model_init,
                 prior_element_scale(config), init_rng_),
-      features_(config.replay_capacity, 2 * config.dim) {}
+      features_(config.replay_capacity, 2 * config.dim) {
+  if (config.bf16_products) ensemble_.use_bf16_products();
+}
 
 void HdcAgent::encode_latest(std::span<const float> observation) {
   if (config_.pre_encode && std::ranges::equal(observation, cached_observation_)) return;

@@ -128,6 +128,12 @@ std::vector<ConfigKey> make_keys() {
        "trained in the same matrix products; false = each sub-model in its own products, one "
        "after another; the same results up to float rounding; the DQNs ignore it",
        std::monostate{}},
+      {"bf16_products", &Config::bf16_products,
+       "HDC: the minibatch's Q-values (the online and target estimates of the update) from "
+       "bfloat16 operands with float sums, on CPUs with AVX512_BF16 (elsewhere an error): "
+       "operands rounded to 8 bits of mantissa, so other results than float's; acting and the "
+       "update stay float; the DQNs ignore it",
+       std::monostate{}, "false"},
   };
 }
 

@@ -84,6 +84,23 @@ const KernelPath& choose_kernels(std::string_view requested) {
                           requested, fmt::join(names_of(all), ", ")));
 }
 
+ProductKernel bf16_product_transposed(const KernelPath& path) {
+#if defined(__x86_64__)
+  const bool cpu_has_bf16 = __builtin_cpu_supports("avx512bf16") != 0;
+#else
+  const bool cpu_has_bf16 = false;
+#endif
+  if (!cpu_has_bf16) {
+    throw Error("bf16_products = true needs a CPU with AVX512_BF16, and this one has none");
+  }
+  if (path.assign_product_transposed_bf16 == nullptr) {
+    throw Error(fmt::format(
+        "bf16_products = true needs the avx512 kernels, and this run has the {} kernels",
+        path.name));
+  }
+  return path.assign_product_transposed_bf16;
+}
+
 const KernelPath& kernels() {
   static const KernelPath& chosen = [&]() -> const KernelPath& {
     const char* requested = std::getenv("HDRL_KERNELS");

@@ -8,9 +8,16 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
+#include <vector>
 
 #include "hdrl/hdc/kernels.hpp"
 #include "kernel_paths.hpp"
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 namespace hdrl {
 namespace {
@@ -234,6 +241,94 @@ void add_product(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
   for (; row + 5 <= out.rows; row += 5) add_to_rows<5>(out, a, b, row);
   for (; row < out.rows; ++row) add_to_rows<1>(out, a, b, row);
 }
+
+// bf16_products: a b^T on bfloat16 operands. Each row is rounded once into pairs of bfloat16,
+// zero-padded to whole vectors of 32, and vdpbf16ps multiplies 32 pairs and adds them into 16
+// float sums: half the bytes and half the instructions of the float blocks above, in the same 4 x 5
+// blocks. Every output sums in a fixed order.
+constexpr Index kBf16Lanes = 32;
+
+__attribute__((target("avx512bf16"))) void store_bf16_pairs(std::uint16_t* to, __m512 low,
+                                                            __m512 high) {
+  _mm512_storeu_si512(to, std::bit_cast<__m512i>(_mm512_cvtne2ps_pbh(high, low)));
+}
+
+__attribute__((target("avx512bf16"))) void round_rows_to_bf16(ConstMatrixView m, Index padded,
+                                                              std::vector<std::uint16_t>& out) {
+  out.resize(static_cast<std::size_t>(m.rows * padded));
+  const Index whole = m.cols - m.cols % kBf16Lanes;
+  for (Index r = 0; r < m.rows; ++r) {
+    const float* row = m.data + r * m.stride;
+    std::uint16_t* to = out.data() + r * padded;
+    for (Index k = 0; k < whole; k += kBf16Lanes) {
+      store_bf16_pairs(to + k, _mm512_loadu_ps(row + k), _mm512_loadu_ps(row + k + kLanes));
+    }
+    if (whole == padded) continue;
+    const auto part = [&](Index from) {
+      const Index count = std::clamp<Index>(m.cols - from, 0, kLanes);
+      return _mm512_maskz_loadu_ps(static_cast<__mmask16>((1U << count) - 1U), row + from);
+    };
+    store_bf16_pairs(to + whole, part(whole), part(whole + kLanes));
+  }
+}
+
+template <int Rows, int Cols>
+__attribute__((target("avx512bf16"))) void bf16_dot_block(MatrixView out, const std::uint16_t* a,
+                                                          const std::uint16_t* b, Index padded,
+                                                          Index row, Index col) {
+  // Plain arrays: std::array would drop the vector types' alignment attributes.
+  __m512 sums[Rows][Cols];
+  for (auto& sums_of_row : sums) {
+    for (__m512& sum : sums_of_row) sum = _mm512_setzero_ps();
+  }
+  const auto load = [&](const std::uint16_t* p) {
+    return std::bit_cast<__m512bh>(_mm512_loadu_si512(p));
+  };
+  for (Index k = 0; k < padded; k += kBf16Lanes) {
+    __m512bh left[Rows];
+    for (int i = 0; i < Rows; ++i) left[i] = load(a + (row + i) * padded + k);
+    for (int j = 0; j < Cols; ++j) {
+      const __m512bh right = load(b + (col + j) * padded + k);
+      for (int i = 0; i < Rows; ++i) sums[i][j] = _mm512_dpbf16_ps(sums[i][j], left[i], right);
+    }
+  }
+  for (int i = 0; i < Rows; ++i) {
+    for (int j = 0; j < Cols; ++j) {
+      out.data[(row + i) * out.stride + col + j] = _mm512_reduce_add_ps(sums[i][j]);
+    }
+  }
+}
+
+template <int Rows>
+__attribute__((target("avx512bf16"))) void bf16_dot_rows(MatrixView out, const std::uint16_t* a,
+                                                         const std::uint16_t* b, Index padded,
+                                                         Index b_rows, Index row) {
+  Index col = 0;
+  for (; col + 5 <= b_rows; col += 5) bf16_dot_block<Rows, 5>(out, a, b, padded, row, col);
+  for (; col + 2 <= b_rows; col += 2) bf16_dot_block<Rows, 2>(out, a, b, padded, row, col);
+  for (; col < b_rows; ++col) bf16_dot_block<Rows, 1>(out, a, b, padded, row, col);
+}
+
+__attribute__((target("avx512bf16"))) void assign_product_transposed_bf16(MatrixView out,
+                                                                          ConstMatrixView a,
+                                                                          ConstMatrixView b) {
+  // Grown to the largest operands and kept, so that a training step allocates nothing.
+  thread_local std::vector<std::uint16_t> a_bf16;
+  thread_local std::vector<std::uint16_t> b_bf16;
+  const Index padded = (a.cols + kBf16Lanes - 1) / kBf16Lanes * kBf16Lanes;
+  round_rows_to_bf16(a, padded, a_bf16);
+  round_rows_to_bf16(b, padded, b_bf16);
+  Index row = 0;
+  for (; row + 4 <= a.rows; row += 4) {
+    bf16_dot_rows<4>(out, a_bf16.data(), b_bf16.data(), padded, b.rows, row);
+  }
+  for (; row + 2 <= a.rows; row += 2) {
+    bf16_dot_rows<2>(out, a_bf16.data(), b_bf16.data(), padded, b.rows, row);
+  }
+  for (; row < a.rows; ++row) {
+    bf16_dot_rows<1>(out, a_bf16.data(), b_bf16.data(), padded, b.rows, row);
+  }
+}
 #else
 void assign_product_transposed(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
   map(out).noalias() = map(a) * map(b).transpose();
@@ -257,4 +352,9 @@ extern "C" const hdrl::KernelPath HDRL_KERNEL_PATH_SYMBOL(HDRL_KERNEL_PATH) = {
     .assign_product = &hdrl::assign_product,
     .assign_product_transposed = &hdrl::assign_product_transposed,
     .add_product = &hdrl::add_product,
+#if defined(__AVX512F__)
+    .assign_product_transposed_bf16 = &hdrl::assign_product_transposed_bf16,
+#else
+    .assign_product_transposed_bf16 = nullptr,
+#endif
 };

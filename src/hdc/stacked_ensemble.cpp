@@ -35,9 +35,15 @@ StackedEnsemble::StackedEnsemble(int members, int actions, int dim, ModelInit in
   target_weights_ = weights_;
 }
 
+void StackedEnsemble::use_bf16_products() { bf16_product_ = bf16_product_transposed(kernels()); }
+
+void StackedEnsemble::q_product(MatrixView out, ConstMatrixView a, ConstMatrixView b) const {
+  (bf16_product_ != nullptr ? bf16_product_ : kernels().assign_product_transposed)(out, a, b);
+}
+
 void StackedEnsemble::q_values(const RowMatrix& features, RowMatrix& out) const {
   out.resize(features.rows(), weights_.rows());
-  kernels().assign_product_transposed(writable_view_of(out), view_of(features), view_of(weights_));
+  q_product(writable_view_of(out), view_of(features), view_of(weights_));
   out *= 1.0F / static_cast<float>(dim_);
 }
 
@@ -94,13 +100,12 @@ void StackedEnsemble::update_rows(RowsView weights, ConstRowsView target, Eigen:
   // Every estimate uses the model as it stands before the update.
   online_q_.resize(batch_size, k);
   for_each_action_run([&](int action, Eigen::Index start, Eigen::Index length) {
-    kernels().assign_product_transposed(writable_view_of(online_q_.middleRows(start, length)),
-                                        view_of(batch.features.middleRows(start, length)),
-                                        view_of(weights.middleRows(action * k, k)));
+    q_product(writable_view_of(online_q_.middleRows(start, length)),
+              view_of(batch.features.middleRows(start, length)),
+              view_of(weights.middleRows(action * k, k)));
   });
   target_q_.resize(batch_size, target.rows());
-  kernels().assign_product_transposed(writable_view_of(target_q_), view_of(batch.next_features),
-                                      view_of(target));
+  q_product(writable_view_of(target_q_), view_of(batch.next_features), view_of(target));
 
   coefficients_.resize(k, batch_size);
   for (Eigen::Index b = 0; b < batch_size; ++b) {

@@ -17,7 +17,9 @@
 #include "../support/test_names.hpp"
 #include "hdrl/agents/algorithms.hpp"
 #include "hdrl/config.hpp"
+#include "hdrl/error.hpp"
 #include "hdrl/experiment/experiment_spec.hpp"
+#include "hdrl/hdc/kernels.hpp"
 
 namespace hdrl {
 namespace {
@@ -44,6 +46,16 @@ class ExperimentDirectory : public testing::ScratchDirectoryTest {
   fs::path out_;
 };
 
+// Whether this CPU and kernel path (HDRL_KERNELS, which hdrl inherits) have bfloat16 products.
+bool runs_bf16_products() {
+  try {
+    bf16_product_transposed(kernels());
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
 class QuickExperiment : public ExperimentDirectory,
                         public ::testing::WithParamInterface<std::string> {};
 
@@ -54,6 +66,14 @@ TEST_P(QuickExperiment, WritesEveryTrialTheAggregateAndThePlots) {
     return std::find(dqns.begin(), dqns.end(), algo) != dqns.end();
   });
   const auto result = experiment(GetParam() + " --quick --jobs 2");
+  const bool sets_bf16 = std::any_of(spec.variants.begin(), spec.variants.end(), [](const auto& v) {
+    return std::find(v.sets.begin(), v.sets.end(), "bf16_products=true") != v.sets.end();
+  });
+  if (sets_bf16 && !runs_bf16_products()) {
+    EXPECT_EQ(result.exit_code, 1);
+    EXPECT_THAT(result.output, HasSubstr("bf16_products = true needs"));
+    return;
+  }
   if (runs_dqn && !HDRL_HAS_DQN) {
     EXPECT_EQ(result.exit_code, 1);
     EXPECT_THAT(result.output, HasSubstr("this build of hdrl has no DQN agents"));

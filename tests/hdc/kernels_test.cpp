@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../support/error_of.hpp"
+#include "hdrl/error.hpp"
 #include "hdrl/rng.hpp"
 
 namespace hdrl {
@@ -190,6 +191,39 @@ TEST(FusedEncoding, IsChosenBelowEightInputsForWholeVectorsOfSixteenPhases) {
   EXPECT_TRUE(fuses_product(7, 2000));
   EXPECT_FALSE(fuses_product(8, 2000));
   EXPECT_FALSE(fuses_product(4, 2001));
+}
+
+// bfloat16 keeps 8 bits of each operand's mantissa, so each term is off by up to about 2^-8 of its
+// size, and a sum by that much of sum |a_i b_i|.
+constexpr double kBf16ProductTolerance = 1.0 / 128;
+
+TEST_P(EveryKernelPath, MultipliesInBfloat16OnlyOnTheAvx512KernelsOfACpuThatHasIt) {
+  if (path().assign_product_transposed_bf16 == nullptr) {
+    EXPECT_THAT(testing::error_of([&] { bf16_product_transposed(path()); }),
+                HasSubstr("bf16_products = true needs"));
+    return;
+  }
+  ProductKernel product = nullptr;
+  try {
+    product = bf16_product_transposed(path());
+  } catch (const Error& error) {
+    EXPECT_THAT(error.what(), HasSubstr("AVX512_BF16"));
+    GTEST_SKIP() << "this CPU has no AVX512_BF16";
+  }
+  RowMatrix q(kRows, kModelRows);
+  product(writable_view_of(q), view_of(features_), view_of(weights_));
+  const Eigen::MatrixXd features = features_.cast<double>();
+  const Eigen::MatrixXd weights = weights_.cast<double>();
+  const double error = relative_product_error(q, features * weights.transpose(),
+                                              features.cwiseAbs() * weights.cwiseAbs().transpose());
+  EXPECT_LE(error, kBf16ProductTolerance);
+  EXPECT_GT(error, kProductTolerance) << "rounded to bfloat16, the product is no float product";
+
+  const ShiftedCopy shifted_features(features_, 3);
+  const ShiftedCopy shifted_weights(weights_, 1);
+  RowMatrix again(kRows, kModelRows);
+  product(writable_view_of(again), shifted_features.operand(), shifted_weights.operand());
+  EXPECT_EQ(again, q);
 }
 
 TEST_P(EveryKernelPath, RepeatsItsResultsBitForBitWhereverTheOperandsLie) {

@@ -62,7 +62,16 @@ struct KernelPath {
   void (*assign_product_transposed)(MatrixView out, ConstMatrixView a, ConstMatrixView b);
   // out += a b
   void (*add_product)(MatrixView out, ConstMatrixView a, ConstMatrixView b);
+  // out = a b^T on bfloat16 operands (each rounded to the nearest value with 8 bits of mantissa)
+  // with float sums, for the config key bf16_products; nullptr on a path without it, and it runs
+  // only where the CPU has AVX512_BF16 (bf16_product_transposed below).
+  void (*assign_product_transposed_bf16)(MatrixView out, ConstMatrixView a, ConstMatrixView b);
 };
+
+using ProductKernel = void (*)(MatrixView out, ConstMatrixView a, ConstMatrixView b);
+
+// `path`'s bfloat16 a b^T where this CPU runs it; throws hdrl::Error naming what is missing.
+ProductKernel bf16_product_transposed(const KernelPath& path);
 
 // With fewer than 8 inputs, Eigen's product sums each phase's terms in order, one multiply-add
 // each, in every whole vector of 16 phases, which phasor_features_of_product repeats; from 8 inputs

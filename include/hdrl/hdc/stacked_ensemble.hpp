@@ -9,6 +9,7 @@
 #include <span>
 
 #include "hdrl/choices.hpp"
+#include "hdrl/hdc/kernels.hpp"
 #include "hdrl/hdc/types.hpp"
 #include "hdrl/rng.hpp"
 #include "hdrl/serialization.hpp"
@@ -58,6 +59,10 @@ class StackedEnsemble {
   // one after another, equals td_update() up to float rounding.
   void td_update_member(int member, const EncodedBatch& batch, float learning_rate, float gamma);
 
+  // The minibatch's Q-values from bfloat16 operands from now on (config key bf16_products);
+  // throws hdrl::Error where this CPU or kernel path has no such product.
+  void use_bf16_products();
+
   // The delayed (target) model becomes a copy of the current one.
   void sync_target();
 
@@ -88,6 +93,9 @@ class StackedEnsemble {
   RowMatrix prior_;
   RowMatrix weights_;
   RowMatrix target_weights_;
+  // a b^T of the minibatch's Q-values: the kernel path's float product unless bfloat16's.
+  void q_product(MatrixView out, ConstMatrixView a, ConstMatrixView b) const;
+  ProductKernel bf16_product_ = nullptr;
   // Scratch of td_update, kept to avoid allocations on the hot path.
   RowMatrix online_q_;      // B x k: Q_i(S_b, a_b)
   RowMatrix target_q_;      // B x (m*k)
