@@ -175,19 +175,26 @@ void dot_block(MatrixView out, ConstMatrixView a, ConstMatrixView b, Index row, 
   }
 }
 
-template <int Rows>
-void dot_rows(MatrixView out, ConstMatrixView a, ConstMatrixView b, Index row) {
-  Index col = 0;
-  for (; col + 5 <= b.rows; col += 5) dot_block<Rows, 5>(out, a, b, row, col);
-  for (; col + 2 <= b.rows; col += 2) dot_block<Rows, 2>(out, a, b, row, col);
-  for (; col < b.rows; ++col) dot_block<Rows, 1>(out, a, b, row, col);
+// Calls block.template operator()<Rows, Cols>(row, col) for blocks that tile a rows x cols output:
+// 4 x 5 where they fit (5 columns: k = 10 sub-models are two blocks), then 2 and 1.
+template <typename Block>
+void in_blocks(Index rows, Index cols, Block&& block) {
+  const auto along_row = [&]<int Rows>(Index row) {
+    Index col = 0;
+    for (; col + 5 <= cols; col += 5) block.template operator()<Rows, 5>(row, col);
+    for (; col + 2 <= cols; col += 2) block.template operator()<Rows, 2>(row, col);
+    for (; col < cols; ++col) block.template operator()<Rows, 1>(row, col);
+  };
+  Index row = 0;
+  for (; row + 4 <= rows; row += 4) along_row.template operator()<4>(row);
+  for (; row + 2 <= rows; row += 2) along_row.template operator()<2>(row);
+  for (; row < rows; ++row) along_row.template operator()<1>(row);
 }
 
 void assign_product_transposed(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
-  Index row = 0;
-  for (; row + 4 <= a.rows; row += 4) dot_rows<4>(out, a, b, row);
-  for (; row + 2 <= a.rows; row += 2) dot_rows<2>(out, a, b, row);
-  for (; row < a.rows; ++row) dot_rows<1>(out, a, b, row);
+  in_blocks(a.rows, b.rows, [&]<int Rows, int Cols>(Index row, Index col) {
+    dot_block<Rows, Cols>(out, a, b, row, col);
+  });
 }
 
 // out[row..row+Rows, col..] += a[row..row+Rows] b over Vectors vectors of kLanes columns: each of
@@ -299,16 +306,6 @@ __attribute__((target("avx512bf16"))) void bf16_dot_block(MatrixView out, const 
   }
 }
 
-template <int Rows>
-__attribute__((target("avx512bf16"))) void bf16_dot_rows(MatrixView out, const std::uint16_t* a,
-                                                         const std::uint16_t* b, Index padded,
-                                                         Index b_rows, Index row) {
-  Index col = 0;
-  for (; col + 5 <= b_rows; col += 5) bf16_dot_block<Rows, 5>(out, a, b, padded, row, col);
-  for (; col + 2 <= b_rows; col += 2) bf16_dot_block<Rows, 2>(out, a, b, padded, row, col);
-  for (; col < b_rows; ++col) bf16_dot_block<Rows, 1>(out, a, b, padded, row, col);
-}
-
 __attribute__((target("avx512bf16"))) void assign_product_transposed_bf16(MatrixView out,
                                                                           ConstMatrixView a,
                                                                           ConstMatrixView b) {
@@ -318,16 +315,9 @@ __attribute__((target("avx512bf16"))) void assign_product_transposed_bf16(Matrix
   const Index padded = (a.cols + kBf16Lanes - 1) / kBf16Lanes * kBf16Lanes;
   round_rows_to_bf16(a, padded, a_bf16);
   round_rows_to_bf16(b, padded, b_bf16);
-  Index row = 0;
-  for (; row + 4 <= a.rows; row += 4) {
-    bf16_dot_rows<4>(out, a_bf16.data(), b_bf16.data(), padded, b.rows, row);
-  }
-  for (; row + 2 <= a.rows; row += 2) {
-    bf16_dot_rows<2>(out, a_bf16.data(), b_bf16.data(), padded, b.rows, row);
-  }
-  for (; row < a.rows; ++row) {
-    bf16_dot_rows<1>(out, a_bf16.data(), b_bf16.data(), padded, b.rows, row);
-  }
+  in_blocks(a.rows, b.rows, [&]<int Rows, int Cols>(Index row, Index col) {
+    bf16_dot_block<Rows, Cols>(out, a_bf16.data(), b_bf16.data(), padded, row, col);
+  });
 }
 #else
 void assign_product_transposed(MatrixView out, ConstMatrixView a, ConstMatrixView b) {
