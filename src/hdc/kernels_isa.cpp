@@ -35,7 +35,7 @@ using Index = Eigen::Index;
 // Blocks of a fixed number of floats, which Eigen computes as whole packets: stored whole, without
 // peeling for alignment, so that each entry's result depends on its operands alone, not on where
 // a row begins. A row's last, partial block is padded with zeros.
-constexpr Index kLanes = 16;
+constexpr Index kLanes = kKernelLanes;
 using Lanes = Eigen::Array<float, kLanes, 1>;
 
 Lanes whole_lanes(const float* p) { return Eigen::Map<const Lanes>(p); }

@@ -46,8 +46,8 @@ void PhasorEncoder::encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix&
   }
   const Eigen::Index rows = states.rows();
   const Eigen::Index d = theta_.cols();
+  features.resize(rows, 2 * d);
   if (fuses_product(states.cols(), d)) {
-    features.resize(rows, 2 * d);
     kernels().phasor_features_of_product(view_of(states), view_of(theta_), bias_.data(),
                                          writable_view_of(features));
     return;
@@ -59,7 +59,6 @@ void PhasorEncoder::encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix&
   if (!scale_nonzero_rows(states, phases)) {
     kernels().assign_product(writable_view_of(phases), view_of(states), view_of(theta_));
   }
-  features.resize(rows, 2 * d);
   kernels().phasor_features(view_of(phases), bias_.data(), writable_view_of(features));
 }
 

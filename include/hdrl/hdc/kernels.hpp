@@ -70,15 +70,18 @@ struct KernelPath {
 
 using ProductKernel = void (*)(MatrixView out, ConstMatrixView a, ConstMatrixView b);
 
+// The kernels work in vectors of this many floats on every path, whatever its registers' width.
+constexpr std::ptrdiff_t kKernelLanes = 16;
+
 // `path`'s bfloat16 a b^T where this CPU runs it; throws hdrl::Error naming what is missing.
 ProductKernel bf16_product_transposed(const KernelPath& path);
 
 // With fewer than 8 inputs, Eigen's product sums each phase's terms in order, one multiply-add
-// each, in every whole vector of 16 phases, which phasor_features_of_product repeats; from 8 inputs
-// on it splits the terms over two sums, and a last, partial vector it sums otherwise.
+// each, in every whole vector of kKernelLanes phases, which phasor_features_of_product repeats;
+// from 8 inputs on it splits the terms over two sums, and a last, partial vector it sums otherwise.
 // tests/hdc/kernels_test.cpp holds every path to this.
 constexpr bool fuses_product(std::ptrdiff_t inputs, std::ptrdiff_t dim) {
-  return inputs < 8 && dim % 16 == 0;
+  return inputs < 8 && dim % kKernelLanes == 0;
 }
 
 // The path in use: chosen on the first call, from HDRL_KERNELS or the CPU. Throws hdrl::Error
