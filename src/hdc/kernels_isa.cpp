@@ -14,6 +14,7 @@
 
 #include "hdrl/hdc/kernels.hpp"
 #include "kernel_paths.hpp"
+#include "sin_and_cos.hpp"
 
 #if defined(__AVX512F__)
 #include <immintrin.h>
@@ -47,16 +48,27 @@ Lanes partial_lanes(const float* p, Index count) {
   return v;
 }
 
+using Packet = Eigen::internal::packet_traits<float>::type;
+constexpr Index kPacketSize = Eigen::internal::packet_traits<float>::size;
+
+// cos(phi) to `cosines` and sin(phi) to `sines`, each kLanes floats.
+void write_cos_and_sin(const Lanes& phi, float* cosines, float* sines) {
+  for (Index p = 0; p < kLanes; p += kPacketSize) {
+    const auto [sin_p, cos_p] = sin_and_cos(Eigen::internal::ploadu<Packet>(phi.data() + p));
+    Eigen::internal::pstoreu(cosines + p, cos_p);
+    Eigen::internal::pstoreu(sines + p, sin_p);
+  }
+}
+
 // Writes cos(phi) and sin(phi) at `start` of a feature row: `dim` cosines, then `dim` sines.
 void store_phasors(const Lanes& phi, float* row, Index dim, Index start) {
-  Eigen::Map<Lanes>(row + start) = phi.cos();
-  Eigen::Map<Lanes>(row + dim + start) = phi.sin();
+  write_cos_and_sin(phi, row + start, row + dim + start);
 }
 
 // Eigen would compute a row's first and last few entries with the scalar std::cos and the rest
 // with its packets, which round differently; through blocks every entry takes the packet code.
-// GCC keeps Eigen's packet sin and cos out of line, a call for each block; flattened into the
-// loop they run a quarter faster, with the same operations and so the same values.
+// GCC keeps the packet sine and cosine out of line, a call for each block; flattened into the
+// loop they run a third faster, with the same operations and so the same values.
 __attribute__((flatten)) void phasor_features(ConstMatrixView phases, const float* bias,
                                               MatrixView features) {
   const Index dim = phases.cols;
@@ -71,15 +83,13 @@ __attribute__((flatten)) void phasor_features(ConstMatrixView phases, const floa
     const Index rest = dim - full_blocks_end;
     const Lanes phi = partial_lanes(phase_row + full_blocks_end, rest) +
                       partial_lanes(bias + full_blocks_end, rest);
-    const Lanes cosines = phi.cos();
-    const Lanes sines = phi.sin();
+    Lanes cosines;
+    Lanes sines;
+    write_cos_and_sin(phi, cosines.data(), sines.data());
     std::copy_n(cosines.data(), rest, row + full_blocks_end);
     std::copy_n(sines.data(), rest, row + dim + full_blocks_end);
   }
 }
-
-using Packet = Eigen::internal::packet_traits<float>::type;
-constexpr Index kPacketSize = Eigen::internal::packet_traits<float>::size;
 
 // sum + s x, rounded as Eigen's product rounds each term: one multiply-add instruction where the
 // path has one, else a product and a sum.

@@ -7,8 +7,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -101,6 +105,66 @@ TEST_P(EveryKernelPath, EncodesPhasesPlusOffsetsAsTheirCosinesThenSines) {
             kTrigTolerance);
   EXPECT_LE(max_abs_difference(features.rightCols(kDim), phi.sin().matrix().cast<float>()),
             kTrigTolerance);
+}
+
+// Phases of every size the encoder can meet and beyond: small and huge, near multiples of pi/4
+// where the quadrant changes, and around the sizes at which the sine and cosine change their
+// range reduction (kSharedReductionBelow, 16384, in src/hdc/sin_and_cos.hpp; Eigen's 18838,
+// 25966, 71476 and 117436), in one row of blocks of 16 that mix them.
+RowMatrix phases_of_every_size() {
+  std::vector<float> values;
+  Pcg64 rng(11);
+  for (int i = 0; i < 4096; ++i) values.push_back(static_cast<float>(30.0 * rng.normal()));
+  for (int i = -64; i <= 64; ++i) {
+    const float edge = static_cast<float>(i * std::numbers::pi / 4);
+    values.insert(values.end(), {std::nextafter(edge, -1e9f), edge, std::nextafter(edge, 1e9f)});
+  }
+  for (const float size : {0.0f, 1e-30f, 1e3f, 16383.99f, 16384.0f, 18838.0f, 25966.0f, 71476.0f,
+                           117436.0f, 1e6f, 1e30f}) {
+    values.insert(values.end(), {size, -size, std::nextafter(size, 0.0f)});
+  }
+  RowMatrix phases(1, static_cast<Eigen::Index>(values.size()));
+  std::copy(values.begin(), values.end(), phases.data());
+  return phases;
+}
+
+TEST_P(EveryKernelPath, EncodesPhasesOfEverySizeAsTheirCosinesAndSines) {
+  const RowMatrix phases = phases_of_every_size();
+  const Eigen::RowVectorXf zero_bias = Eigen::RowVectorXf::Zero(phases.cols());
+  RowMatrix features(1, 2 * phases.cols());
+  path().phasor_features(view_of(phases), zero_bias.data(), writable_view_of(features));
+  const Eigen::ArrayXXd phi = phases.cast<double>().array();
+  EXPECT_LE(max_abs_difference(features.leftCols(phases.cols()), phi.cos().matrix().cast<float>()),
+            kTrigTolerance);
+  EXPECT_LE(max_abs_difference(features.rightCols(phases.cols()), phi.sin().matrix().cast<float>()),
+            kTrigTolerance);
+}
+
+// The baseline path is compiled as this test is, so its Eigen is this file's: the encoder's sine
+// and cosine from one shared range reduction must be Eigen's own sin and cos, bit for bit.
+TEST(BaselineKernelPath, TakesEigensOwnSineAndCosineOfEveryPhaseBitForBit) {
+  using Lanes = Eigen::Array<float, kKernelLanes, 1>;
+  const RowMatrix phases = phases_of_every_size();
+  const Eigen::Index dim = phases.cols();
+  const Eigen::RowVectorXf zero_bias = Eigen::RowVectorXf::Zero(dim);
+  RowMatrix features(1, 2 * dim);
+  supported_kernels().front()->phasor_features(view_of(phases), zero_bias.data(),
+                                               writable_view_of(features));
+  RowMatrix expected(1, 2 * dim);
+  for (Eigen::Index start = 0; start < dim; start += kKernelLanes) {
+    const Eigen::Index count = std::min<Eigen::Index>(kKernelLanes, dim - start);
+    Lanes phi = Lanes::Zero();  // as the kernel pads a row's last block
+    phi.head(count) = phases.row(0).segment(start, count).transpose().array() + 0.0f;
+    const Lanes cosines = phi.cos();
+    const Lanes sines = phi.sin();
+    expected.row(0).segment(start, count) = cosines.head(count).matrix().transpose();
+    expected.row(0).segment(dim + start, count) = sines.head(count).matrix().transpose();
+  }
+  for (Eigen::Index c = 0; c < 2 * dim; ++c) {
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(features(0, c)),
+              std::bit_cast<std::uint32_t>(expected(0, c)))
+        << (c < dim ? "cos(" : "sin(") << phases(0, c % dim) << ")";
+  }
 }
 
 TEST_P(EveryKernelPath, AgreesWithTheBaselinePathOnTheFeatures) {
