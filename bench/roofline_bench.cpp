@@ -2,9 +2,10 @@
 // D, k, m actions, n observations, minibatch B; one update per environment step) it prints
 // the work of each part of the step (multiply-adds, sin and cos values, bytes touched), the
 // speed this machine reaches on exactly that work (the kernels' single-core matrix product on
-// the part's shape, their vectorised sin/cos, the bandwidth of a copy as large as the data the
-// part touches), and the time a step cannot beat at those speeds: each part takes the longer
-// of its arithmetic and its memory traffic. The benchmark then times the whole step as
+// the part's shape, their vectorised sin/cos, or both in the one pass of an encoder that fuses
+// them, the bandwidth of a copy as large as the data the part touches), and the time a step
+// cannot beat at those speeds: each part takes the longer of its arithmetic and its memory
+// traffic. The benchmark then times the whole step as
 // `hdrl train` runs it; its counter of_bound is the bound over the measured time.
 //
 //   roofline_bench [--shape=ALGO,D,k,m,n,B[,R] ...] [Google Benchmark flags]
@@ -115,6 +116,22 @@ double sincos_rate(Eigen::Index rows, Eigen::Index dim) {
   return static_cast<double>(2 * rows * dim) / seconds;
 }
 
+// sin and cos values per second of the features of `rows` states of n entries where the encoder
+// fuses its product with the phasors (fuses_product, hdrl/hdc/kernels.hpp): there the product's
+// multiply-adds are done beside the sin and cos, in one pass, and are timed with them.
+double fused_encoding_rate(Eigen::Index rows, Eigen::Index inputs, Eigen::Index dim) {
+  const RowMatrix states = random_matrix(rows, inputs);
+  const RowMatrix theta = random_matrix(inputs, dim);
+  const Eigen::VectorXf bias = Eigen::VectorXf::Zero(dim);
+  RowMatrix features(rows, 2 * dim);
+  const double seconds = seconds_per_call([&] {
+    kernels().phasor_features_of_product(view_of(states), view_of(theta), bias.data(),
+                                         writable_view_of(features));
+    benchmark::DoNotOptimize(features.data());
+  });
+  return static_cast<double>(2 * rows * dim) / seconds;
+}
+
 // Bytes per second read and written by a copy of `bytes` / 2 bytes: the bandwidth of the level
 // of the memory hierarchy that data of that size lives in.
 double bandwidth(double bytes) {
@@ -133,12 +150,12 @@ struct Part {
   double multiply_adds;
   double sincos;
   double bytes;
-  double macs_per_second;  // on this part's shape
+  double macs_per_second;  // on this part's shape; 0 where they are timed with the sin and cos
   double sincos_per_second;
   double bytes_per_second;
   double bound_seconds() const {
-    const double arithmetic =
-        multiply_adds / macs_per_second + (sincos > 0 ? sincos / sincos_per_second : 0);
+    const double arithmetic = (macs_per_second > 0 ? multiply_adds / macs_per_second : 0) +
+                              (sincos > 0 ? sincos / sincos_per_second : 0);
     return std::max(arithmetic, bytes / bytes_per_second);
   }
 };
@@ -150,16 +167,24 @@ std::vector<Part> parts_of_a_step(const StepShape& s) {
   const double row = 2 * d, model = k * m * row, f = sizeof(float);
   // The online estimate and the update touch the rows of the actions the minibatch took.
   const double taken_rows = k * std::min(m, b) * row;
-  const double batch_sincos_rate = sincos_rate(2 * s.batch, s.dim);
+  // Encoding `rows` states: the product and then the phasors, or both in one pass.
+  const auto encoding = [&](std::string name, Eigen::Index rows) {
+    const double r = static_cast<double>(rows);
+    Part part{std::move(name), r * n * d, 2 * r * d, f * (n * d + r * 3 * d), 0, 0, 0};
+    if (fuses_product(s.observation_size, s.dim)) {
+      part.sincos_per_second = fused_encoding_rate(rows, s.observation_size, s.dim);
+    } else {
+      part.macs_per_second =
+          product_rate(&KernelPath::assign_product, rows, s.observation_size, s.dim);
+      part.sincos_per_second = sincos_rate(rows, s.dim);
+    }
+    return part;
+  };
   std::vector<Part> parts = {
-      {"encode s to act", n * d, 2 * d, f * (n * d + 3 * d),
-       product_rate(&KernelPath::assign_product, 1, s.observation_size, s.dim),
-       sincos_rate(1, s.dim), 0},
+      encoding("encode s to act", 1),
       {"Q of the acting sub-model", m * row, 0, f * (m * row + row),
        product_rate(&KernelPath::assign_product_transposed, 1, 2 * s.dim, s.actions), 0, 0},
-      {"encode s and s' of B", 2 * b * n * d, 4 * b * d, f * (n * d + 2 * b * 3 * d),
-       product_rate(&KernelPath::assign_product, 2 * s.batch, s.observation_size, s.dim),
-       batch_sincos_rate, 0},
+      encoding("encode s and s' of B", 2 * s.batch),
       {"online Q (taken actions)", b * k * row, 0, f * (taken_rows + b * row),
        product_rate(&KernelPath::assign_product_transposed, s.batch, 2 * s.dim, s.members), 0, 0},
       {"target Q (every action)", b * k * m * row, 0, f * (model + b * row),
@@ -182,8 +207,10 @@ double print_roofline(const StepShape& s, const std::vector<Part>& parts) {
   double total = 0;
   for (const Part& p : parts) {
     total += p.bound_seconds();
-    fmt::print("| {} | {:.0f} | {:.0f} | {:.0f} | {:.1f} | {} | {:.1f} | {:.1f} |\n", p.name,
-               p.multiply_adds, p.sincos, p.bytes, p.macs_per_second / 1e9,
+    fmt::print("| {} | {:.0f} | {:.0f} | {:.0f} | {} | {} | {:.1f} | {:.1f} |\n", p.name,
+               p.multiply_adds, p.sincos, p.bytes,
+               p.macs_per_second > 0 ? fmt::format("{:.1f}", p.macs_per_second / 1e9)
+                                     : std::string("with sin + cos"),
                p.sincos > 0 ? fmt::format("{:.2f}", p.sincos_per_second / 1e9) : "-",
                p.bytes_per_second / 1e9, p.bound_seconds() * 1e6);
   }
