@@ -50,6 +50,13 @@ class StopSignals {
 };
 
 pid_t spawn(const ChildCommand& command) {
+  // posix_spawn reports a failed exec only where the child shares the parent's memory until it
+  // execs; under an emulator that runs the child as a plain fork (qemu-user), the failure would
+  // arrive as the child's exit code 127 instead. Asking first names the problem everywhere.
+  if (access(command.program.c_str(), X_OK) != 0) {
+    throw Error(
+        fmt::format("cannot start '{}': {}", command.program.string(), std::strerror(errno)));
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
