@@ -17,8 +17,12 @@ set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 
-# -L: the dynamic loader and the C and C++ runtimes the cross compiler linked against.
-set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64 -L /usr/aarch64-linux-gnu)
+# The programs find the dynamic loader and the C and C++ runtimes where Debian's multiarch keeps
+# them (libc6:arm64 and libstdc++6:arm64, on which the arm64 libraries depend), as the programs
+# they start through binfmt_misc do. With -L /usr/aarch64-linux-gnu qemu would also look up every
+# path they open or exec in the cross toolchain's tree first; a test that starts hdrl from a
+# shell then never got its shell, and ran until stopped.
+set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64)
 
 # pkg-config (cairo, for hdrl render) reads the arm64 packages' .pc files only: the host's would
 # hand the cross linker x86-64 libraries. Without libcairo2-dev:arm64 the renderer is left out.
