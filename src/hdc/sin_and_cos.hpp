@@ -41,7 +41,7 @@ SinesAndCosines<Packet> sin_and_cos(const Packet& x) {
   const IntegerPacket quadrant = ei::preinterpret<IntegerPacket>(shifted);
   const Packet q = ei::psub(shifted, rounding);
 
-  // r = |x| - q pi/2, with pi/2 split into parts whose products with q are exact.
+  // r = |x| - q pi/2, with pi/2 split into parts that together hold more bits than one float.
   Packet r = magnitude;
 #if defined(EIGEN_HAS_SINGLE_INSTRUCTION_MADD)
   r = ei::pmadd(q, ei::pset1<Packet>(-1.57079601287841796875f), r);
