@@ -167,6 +167,25 @@ TEST(BaselineKernelPath, TakesEigensOwnSineAndCosineOfEveryPhaseBitForBit) {
   }
 }
 
+// Eigen's sin and cos are the same operations at every packet width with multiply-adds, so the
+// x86-64 paths that have them, whose Eigen the test above cannot reach, must agree bit for bit.
+TEST(MultiplyAddKernelPaths, TakeTheSameSineAndCosineOfEveryPhase) {
+  std::vector<const KernelPath*> paths;
+  for (const KernelPath* path : supported_kernels()) {
+    if (path->name == "avx2" || path->name == "avx512") paths.push_back(path);
+  }
+  if (paths.size() < 2) GTEST_SKIP() << "this CPU or build has fewer than two such paths";
+  const RowMatrix phases = phases_of_every_size();
+  const Eigen::RowVectorXf zero_bias = Eigen::RowVectorXf::Zero(phases.cols());
+  std::vector<RowMatrix> features(paths.size(), RowMatrix(1, 2 * phases.cols()));
+  for (std::size_t p = 0; p < paths.size(); ++p) {
+    paths[p]->phasor_features(view_of(phases), zero_bias.data(), writable_view_of(features[p]));
+  }
+  EXPECT_EQ(std::memcmp(features[0].data(), features[1].data(),
+                        sizeof(float) * static_cast<std::size_t>(features[0].size())),
+            0);
+}
+
 TEST_P(EveryKernelPath, AgreesWithTheBaselinePathOnTheFeatures) {
   EXPECT_LE(
       max_abs_difference(phasor_features(path(), phases_), phasor_features(baseline(), phases_)),
