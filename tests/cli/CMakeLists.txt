@@ -6,7 +6,14 @@ target_link_libraries(eval_command_test PRIVATE fmt::fmt)
 hdrl_test(checkpoint_command_test checkpoint_command_test.cpp)
 hdrl_test(export_command_test export_command_test.cpp)
 target_link_libraries(export_command_test PRIVATE fmt::fmt)
-target_compile_definitions(export_command_test PRIVATE HDRL_WITH_TORCH=$<BOOL:${HDRL_WITH_TORCH}>)
+# The exported C is compiled as a user would, with the C compiler of the machine hdrl runs on:
+# in a cross build, the cross compiler the toolchain file names.
+set(hdrl_c_compiler cc)
+if(CMAKE_CROSSCOMPILING)
+  set(hdrl_c_compiler ${CMAKE_C_COMPILER})
+endif()
+target_compile_definitions(export_command_test PRIVATE HDRL_WITH_TORCH=$<BOOL:${HDRL_WITH_TORCH}>
+                           HDRL_C_COMPILER="${hdrl_c_compiler}")
 hdrl_test(plot_command_test plot_command_test.cpp)
 # An experiment shared by the processes of an MPI job, in a build with MPI and its launcher.
 if(HDRL_WITH_MPI AND MPIEXEC_EXECUTABLE)

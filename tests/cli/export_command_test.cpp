@@ -26,6 +26,9 @@ using testing::lines_of;
 using testing::run_command;
 using testing::run_hdrl;
 
+// The C compiler of the machine hdrl runs on (tests/cli/CMakeLists.txt), as a user would call it.
+constexpr const char* kCompileC = HDRL_C_COMPILER " -std=c99 -O2";
+
 // Reads observations, one per line as HDRL_POLICY_OBSERVATION_SIZE numbers, and prints the
 // exported policy's action for each.
 constexpr const char* kDriver = R"(#include <stdio.h>
@@ -85,7 +88,7 @@ class ExportCommand : public testing::ScratchDirectoryTest,
     for (const char* build : {"{1}/driver.c {0}/hdrl_policy.c -lm -o {0}/policy",
                               "-shared -fPIC {0}/hdrl_policy.c -lm -o {0}/policy.so"}) {
       const auto compiled = run_command(
-          fmt::format(fmt::runtime(std::string("cc -std=c99 -O2 -Wall -Werror -I{0} ") + build),
+          fmt::format(fmt::runtime(std::string(kCompileC) + " -Wall -Werror -I{0} " + build),
                       directory, dir_.string()));
       EXPECT_EQ(compiled.exit_code, 0) << compiled.output;
     }
@@ -168,9 +171,8 @@ TEST_F(ExportErrors, NameAMemberOutsideTheEnsembleAnUnknownPrecisionAndAPolicyOf
   EXPECT_THAT(precision.output, HasSubstr("int4"));
 
   ASSERT_EQ(run_hdrl("export --checkpoint " + out("run") + " --out " + out("c")).exit_code, 0);
-  ASSERT_EQ(run_command(fmt::format("cc -std=c99 -O2 -shared -fPIC {0}/hdrl_policy.c -lm -o "
-                                    "{0}/policy.so",
-                                    out("c")))
+  ASSERT_EQ(run_command(fmt::format("{0} -shared -fPIC {1}/hdrl_policy.c -lm -o {1}/policy.so",
+                                    kCompileC, out("c")))
                 .exit_code,
             0);
   const auto wrong_env = run_hdrl("eval --policy-library " + out("c") +
