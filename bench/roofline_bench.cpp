@@ -5,8 +5,8 @@
 // the part's shape, their vectorised sin/cos, or both in the one pass of an encoder that fuses
 // them, the bandwidth of a copy as large as the data the part touches), and the time a step
 // cannot beat at those speeds: each part takes the longer of its arithmetic and its memory
-// traffic. The benchmark then times the whole step as
-// `hdrl train` runs it; its counter of_bound is the bound over the measured time.
+// traffic. The benchmark then times the whole step as `hdrl train` runs it; its counter
+// of_bound is the bound over the measured time.
 //
 //   roofline_bench [--shape=ALGO,D,k,m,n,B[,R] ...] [Google Benchmark flags]
 //
