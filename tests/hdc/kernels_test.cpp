@@ -128,11 +128,17 @@ RowMatrix phases_of_every_size() {
   return phases;
 }
 
+// `path`'s features of the phases alone (a zero offset): [cos(phases) | sin(phases)].
+RowMatrix cosines_and_sines(const KernelPath& path, const RowMatrix& phases) {
+  const Eigen::RowVectorXf zero_bias = Eigen::RowVectorXf::Zero(phases.cols());
+  RowMatrix features(phases.rows(), 2 * phases.cols());
+  path.phasor_features(view_of(phases), zero_bias.data(), writable_view_of(features));
+  return features;
+}
+
 TEST_P(EveryKernelPath, EncodesPhasesOfEverySizeAsTheirCosinesAndSines) {
   const RowMatrix phases = phases_of_every_size();
-  const Eigen::RowVectorXf zero_bias = Eigen::RowVectorXf::Zero(phases.cols());
-  RowMatrix features(1, 2 * phases.cols());
-  path().phasor_features(view_of(phases), zero_bias.data(), writable_view_of(features));
+  const RowMatrix features = cosines_and_sines(path(), phases);
   const Eigen::ArrayXXd phi = phases.cast<double>().array();
   EXPECT_LE(max_abs_difference(features.leftCols(phases.cols()), phi.cos().matrix().cast<float>()),
             kTrigTolerance);
@@ -146,10 +152,7 @@ TEST(BaselineKernelPath, TakesEigensOwnSineAndCosineOfEveryPhaseBitForBit) {
   using Lanes = Eigen::Array<float, kKernelLanes, 1>;
   const RowMatrix phases = phases_of_every_size();
   const Eigen::Index dim = phases.cols();
-  const Eigen::RowVectorXf zero_bias = Eigen::RowVectorXf::Zero(dim);
-  RowMatrix features(1, 2 * dim);
-  supported_kernels().front()->phasor_features(view_of(phases), zero_bias.data(),
-                                               writable_view_of(features));
+  const RowMatrix features = cosines_and_sines(*supported_kernels().front(), phases);
   RowMatrix expected(1, 2 * dim);
   for (Eigen::Index start = 0; start < dim; start += kKernelLanes) {
     const Eigen::Index count = std::min<Eigen::Index>(kKernelLanes, dim - start);
@@ -176,13 +179,10 @@ TEST(MultiplyAddKernelPaths, TakeTheSameSineAndCosineOfEveryPhase) {
   }
   if (paths.size() < 2) GTEST_SKIP() << "this CPU or build has fewer than two such paths";
   const RowMatrix phases = phases_of_every_size();
-  const Eigen::RowVectorXf zero_bias = Eigen::RowVectorXf::Zero(phases.cols());
-  std::vector<RowMatrix> features(paths.size(), RowMatrix(1, 2 * phases.cols()));
-  for (std::size_t p = 0; p < paths.size(); ++p) {
-    paths[p]->phasor_features(view_of(phases), zero_bias.data(), writable_view_of(features[p]));
-  }
-  EXPECT_EQ(std::memcmp(features[0].data(), features[1].data(),
-                        sizeof(float) * static_cast<std::size_t>(features[0].size())),
+  const RowMatrix narrower = cosines_and_sines(*paths[0], phases);
+  const RowMatrix wider = cosines_and_sines(*paths[1], phases);
+  EXPECT_EQ(std::memcmp(narrower.data(), wider.data(),
+                        sizeof(float) * static_cast<std::size_t>(narrower.size())),
             0);
 }
 
