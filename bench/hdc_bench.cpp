@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "agent_steps.hpp"
@@ -67,6 +68,7 @@ void BM_EncodeDeepSea50(benchmark::State& state) {
   Pcg64 rng(0);
   const PhasorEncoder encoder(kCells, dim, true, {}, rng);
   RowMatrix states = RowMatrix::Constant(rows, kCells, 0.5F);
+  states.col(0).setConstant(0.25F);  // not a thermometer, which the encoder sums otherwise
   if (state.range(2) == 1) {
     states.setZero();
     for (int r = 0; r < rows; ++r) states(r, (97 * r) % kCells) = 1.0F;
@@ -79,6 +81,22 @@ BENCHMARK(BM_EncodeDeepSea50)
     ->Args({2000, 1, 0})
     ->Args({2000, 2 * kBatch, 1})
     ->Args({2000, 2 * kBatch, 0});
+
+// Chain-100's observation, a thermometer: a minibatch of states all `depth` percent of the way
+// along the chain. Beside it the same rows with their first entry halved, no longer a thermometer,
+// which take the blocked product of every entry. Args: depth, thermometer (1) or not (0).
+void BM_EncodeChain100(benchmark::State& state) {
+  constexpr int kStates = 100;
+  Pcg64 rng(0);
+  const PhasorEncoder encoder(kStates, 2000, true, {}, rng);
+  RowMatrix states = RowMatrix::Zero(2 * kBatch, kStates);
+  states.leftCols(std::max<Eigen::Index>(2, state.range(0) * kStates / 100)).setOnes();
+  if (state.range(1) == 0) states.col(0).setConstant(0.5F);
+  time_encoding(state, encoder, states);
+}
+BENCHMARK(BM_EncodeChain100)
+    ->ArgNames({"depth_percent", "thermometer"})
+    ->ArgsProduct({{10, 50, 100}, {1, 0}});
 
 // Args: dim, members.
 void BM_QValuesOfAMinibatch(benchmark::State& state) {

@@ -56,7 +56,7 @@ void PhasorEncoder::encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix&
   // resizing it between the two would allocate on every call.
   if (phases_.rows() < rows) phases_.resize(rows, d);
   auto phases = phases_.topRows(rows);
-  if (!scale_nonzero_rows(states, phases)) {
+  if (!encode_sparse_rows(states, phases)) {
     kernels().assign_product(writable_view_of(phases), view_of(states), view_of(theta_));
   }
   kernels().phasor_features(view_of(phases), bias_.data(), writable_view_of(features));
@@ -82,14 +82,16 @@ Eigen::Index first_nonzero(const float* values, Eigen::Index size, Eigen::Index 
 
 // With one nonzero v at j, every term of the product but v * Theta_j is an exact zero, so the
 // phases are v * Theta_j bit for bit whatever order the product sums in: a one-hot (DeepSea's
-// N * N cells) costs one row of Theta, not n of them. Wider patterns (Chain's thermometer) stay
-// on the blocked product, whose summation order a row-by-row sum would not reproduce: the first
-// row with a second nonzero ends the pass (a dense observation's first row, after a few entries),
-// and the product overwrites what it wrote. One scan of each row decides and writes, so that a
-// minibatch of DeepSea-50's 2500-cell rows is read once.
-// "Nonzero" is `!= 0`, so a NaN is the row's nonzero entry and its phases come out NaN, as the
-// product's would.
-bool PhasorEncoder::scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states,
+// N * N cells) costs one row of Theta, not n of them. A thermometer, v in its first k entries and
+// 0 after (Chain's states), is v times the sum of Theta's first k rows, kept from the first such
+// batch on: one row too, where the product's cost grows with n. Those sums run in the rows' order
+// and so round otherwise than the blocked product. Any other pattern stays on the blocked
+// product: the first row that has one ends the pass (a dense observation's first row, after a
+// few entries), and the product overwrites what it wrote. One scan of each row decides and
+// writes, so that a minibatch of DeepSea-50's 2500-cell rows is read once.
+// "Nonzero" is `!= 0`, so a NaN is a nonzero entry that fits no pattern but the one-hot, and its
+// phases come out NaN, as the product's would.
+bool PhasorEncoder::encode_sparse_rows(const Eigen::Ref<const RowMatrix>& states,
                                        Eigen::Ref<RowMatrix> phases) const {
   const Eigen::Index size = states.cols();
   for (Eigen::Index b = 0; b < states.rows(); ++b) {
@@ -99,10 +101,29 @@ bool PhasorEncoder::scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states
       phases.row(b).setZero();
       continue;
     }
-    if (first_nonzero(row, size, nonzero + 1) != size) return false;
-    phases.row(b) = row[nonzero] * theta_.row(nonzero);
+    const float value = row[nonzero];
+    if (first_nonzero(row, size, nonzero + 1) == size) {
+      phases.row(b) = value * theta_.row(nonzero);
+      continue;
+    }
+    if (nonzero != 0) return false;
+    const Eigen::Index depth =
+        std::find_if(row, row + size, [&](float v) { return v != value; }) - row;
+    if (first_nonzero(row, size, depth) != size) return false;
+    phases.row(b) = value * theta_row_sums().row(depth - 1);
   }
   return true;
+}
+
+const RowMatrix& PhasorEncoder::theta_row_sums() const {
+  if (theta_row_sums_.size() == 0) {
+    theta_row_sums_.resize(theta_.rows(), theta_.cols());
+    theta_row_sums_.row(0) = theta_.row(0);
+    for (Eigen::Index j = 1; j < theta_.rows(); ++j) {
+      theta_row_sums_.row(j) = theta_row_sums_.row(j - 1) + theta_.row(j);
+    }
+  }
+  return theta_row_sums_;
 }
 
 void PhasorEncoder::save(ByteWriter& out) const {
@@ -112,6 +133,7 @@ void PhasorEncoder::save(ByteWriter& out) const {
 
 void PhasorEncoder::load(ByteReader& in) {
   get_matrix_into(in, theta_, "encoder Theta");
+  theta_row_sums_.resize(0, 0);
   get_matrix_into(in, bias_, "encoder phase offsets");
 }
 

@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
 #include "hdrl/error.hpp"
+#include "hdrl/hdc/kernels.hpp"
 
 namespace hdrl {
 namespace {
@@ -122,7 +124,7 @@ TEST(PhasorEncoder, EncodesOneHotsBitForBitAsTheMatrixProductDoes) {
     RowMatrix one_hots = RowMatrix::Zero(rows, 100);
     for (int r = 0; r < rows; ++r) one_hots(r, (7 * r) % 100) = r % 3 == 0 ? 1.0F : -2.5F;
     RowMatrix with_a_dense_row(rows + 1, 100);
-    with_a_dense_row << one_hots, RowMatrix::Constant(1, 100, 0.3F);
+    with_a_dense_row << one_hots, Eigen::RowVectorXf::LinSpaced(100, 0.3F, 1.0F);
     RowMatrix gathered;
     RowMatrix multiplied;
     encoder.encode(one_hots, gathered);
@@ -155,6 +157,89 @@ TEST(PhasorEncoder, EncodesAOneHotAndAZeroStateAsTheExponentialOfTheirPhases) {
     EXPECT_NEAR(features(1, d), std::cos(encoder.bias()(d)), 2e-5) << "d=" << d;
     EXPECT_NEAR(features(1, 128 + d), std::sin(encoder.bias()(d)), 2e-5) << "d=" << d;
   }
+}
+
+// Chain's states: `value` in the first `depth` entries of 100, 0 after.
+RowMatrix thermometers(const std::vector<int>& depths, float value = 1.0F) {
+  RowMatrix states = RowMatrix::Zero(static_cast<Eigen::Index>(depths.size()), 100);
+  for (std::size_t r = 0; r < depths.size(); ++r) {
+    states.row(static_cast<Eigen::Index>(r)).head(depths[r]).setConstant(value);
+  }
+  return states;
+}
+
+TEST(PhasorEncoder, EncodesAThermometerAsTheExponentialOfItsPhase) {
+  Pcg64 rng(4);
+  const std::vector<double> scale{0.05};
+  const PhasorEncoder encoder(100, 300, true, scale, rng);
+  for (const float value : {1.0F, -2.5F}) {
+    const std::vector<int> depths{2, 37, 100};
+    RowMatrix features;
+    encoder.encode(thermometers(depths, value), features);
+    for (std::size_t r = 0; r < depths.size(); ++r) {
+      const auto b = static_cast<Eigen::Index>(r);
+      for (int d = 0; d < 300; ++d) {
+        const double phase =
+            encoder.bias()(d) + value * encoder.theta().col(d).head(depths[r]).cast<double>().sum();
+        EXPECT_NEAR(features(b, d), std::cos(phase), 2e-5) << "depth " << depths[r] << ", d=" << d;
+        EXPECT_NEAR(features(b, 300 + d), std::sin(phase), 2e-5)
+            << "depth " << depths[r] << ", d=" << d;
+      }
+    }
+  }
+}
+
+TEST(PhasorEncoder, EncodesEachThermometerOfABatchAsItDoesAlone) {
+  Pcg64 rng(6);
+  const PhasorEncoder encoder(100, 300, true, {}, rng);
+  const std::vector<int> depths{1, 2, 50, 99, 100, 0};
+  RowMatrix batch;
+  encoder.encode(thermometers(depths), batch);
+  for (std::size_t r = 0; r < depths.size(); ++r) {
+    RowMatrix alone;
+    encoder.encode(thermometers({depths[r]}), alone);
+    EXPECT_EQ(alone, batch.row(static_cast<Eigen::Index>(r))) << "depth " << depths[r];
+  }
+}
+
+// A gap, a second value or a NaN makes a row no thermometer, and its batch goes through the
+// blocked product, thermometers and all.
+TEST(PhasorEncoder, EncodesABatchWithARowThatIsNoThermometerByTheMatrixProduct) {
+  Pcg64 rng(8);
+  const PhasorEncoder encoder(100, 320, true, {}, rng);
+  for (const float odd : {0.0F, 0.5F, std::numeric_limits<float>::quiet_NaN()}) {
+    RowMatrix states = thermometers({30, 60, 1});
+    states(1, 20) = odd;
+    RowMatrix phases(3, 320);
+    kernels().assign_product(writable_view_of(phases), view_of(states), view_of(encoder.theta()));
+    RowMatrix expected(3, 640);
+    kernels().phasor_features(view_of(phases), encoder.bias().data(), writable_view_of(expected));
+    RowMatrix features;
+    encoder.encode(states, features);
+    EXPECT_EQ(std::memcmp(features.data(), expected.data(), sizeof(float) * 3 * 640), 0)
+        << "entry 20 of 60 set to " << odd;
+    EXPECT_EQ(features.row(1).array().isNaN().all(), std::isnan(odd));
+  }
+}
+
+TEST(PhasorEncoder, EncodesThermometersWithTheThetaItLoaded) {
+  Pcg64 first_rng(1);
+  Pcg64 second_rng(2);
+  PhasorEncoder loader(100, 300, true, {}, first_rng);
+  const PhasorEncoder saved(100, 300, true, {}, second_rng);
+  const RowMatrix states = thermometers({3, 70});
+  RowMatrix before;
+  loader.encode(states, before);  // sums the first Theta's rows
+  ByteWriter out;
+  saved.save(out);
+  ByteReader in(out.bytes(), "test");
+  loader.load(in);
+  RowMatrix loaded;
+  RowMatrix expected;
+  loader.encode(states, loaded);
+  saved.encode(states, expected);
+  EXPECT_NE(before, expected);
+  EXPECT_EQ(loaded, expected);
 }
 
 TEST(PhasorEncoder, RejectsAnObsScaleOfTheWrongLengthNamingBothLengths) {

@@ -25,7 +25,8 @@ class PhasorEncoder {
   int dim() const { return static_cast<int>(theta_.cols()); }
 
   // states: B x n. features: resized to B x 2D, row b = [cos(phi_b) | sin(phi_b)]. A batch of
-  // one-hots (or zeros) costs one row of Theta per state, not n, with the same result.
+  // one-hots, thermometers (v in the first k entries, 0 after) or zeros costs one row of D phases
+  // per state, not n of them.
   void encode(const Eigen::Ref<const RowMatrix>& states, RowMatrix& features) const;
 
   const RowMatrix& theta() const { return theta_; }  // n x D, obs_scale folded in
@@ -36,14 +37,17 @@ class PhasorEncoder {
   void load(ByteReader& in);
 
  private:
-  // phases = states Theta when every row has one nonzero at most; false, phases partly written,
-  // when a row has more.
-  bool scale_nonzero_rows(const Eigen::Ref<const RowMatrix>& states,
+  // phases = states Theta when every row is zero, a one-hot or a thermometer (below); false,
+  // phases partly written, when a row is none of them.
+  bool encode_sparse_rows(const Eigen::Ref<const RowMatrix>& states,
                           Eigen::Ref<RowMatrix> phases) const;
+  // Row j: the sum of Theta's rows 0 to j, computed on first use (n x D more, for a thermometer).
+  const RowMatrix& theta_row_sums() const;
 
   RowMatrix theta_;
   Eigen::RowVectorXf bias_;
   mutable RowMatrix phases_;  // scratch, kept to avoid an allocation per call
+  mutable RowMatrix theta_row_sums_;
 };
 
 }  // namespace hdrl
