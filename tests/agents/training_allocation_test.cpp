@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <ostream>
 #include <string>
+#include <tuple>
 #include <vector>
 
-#include "../support/test_names.hpp"
 #include "hdrl/agents/algorithms.hpp"
 #include "hdrl/agents/hdc_agent.hpp"
 #include "hdrl/run/task_defaults.hpp"
@@ -64,16 +66,47 @@ int posix_memalign(void** pointer, std::size_t alignment, std::size_t size) {
 namespace hdrl {
 namespace {
 
-constexpr int kObservationSize = 4;
 constexpr int kEpisodeLength = 100;
 
-// CartPole-shaped observations that differ from step to step, made before counting starts.
-std::vector<std::vector<float>> observations(int count) {
+// Observations of one environment's shape, each of the encoder's paths: CartPole's 4 entries
+// (the fused product), LunarLander's 8 (the blocked product), Chain-100's thermometer and
+// DeepSea-20's one-hot of 400 cells. Each differs from step to step.
+struct ObservationKind {
+  std::string env;
+  int size;
+  std::vector<float> (*at)(int t);
+};
+
+const ObservationKind kObservationKinds[] = {
+    {"CartPole-v1", 4,
+     [](int t) {
+       const auto x = static_cast<float>(t % 37) * 0.01F;
+       return std::vector<float>{x, -x, 0.5F * x, 0.05F - x};
+     }},
+    {"LunarLander-v3", 8,
+     [](int t) {
+       const auto x = static_cast<float>(t % 41) * 0.02F;
+       return std::vector<float>{x, 1.0F - x, -0.3F * x, 0.1F + x, 0.5F * x, -x, 1.0F, 0.0F};
+     }},
+    {"Chain-100", 100,
+     [](int t) {
+       std::vector<float> thermometer(100, 0.0F);
+       std::fill_n(thermometer.begin(), 1 + t % 100, 1.0F);
+       return thermometer;
+     }},
+    {"DeepSea-20", 400,
+     [](int t) {
+       std::vector<float> one_hot(400, 0.0F);
+       one_hot[static_cast<std::size_t>((7 * t) % 400)] = 1.0F;
+       return one_hot;
+     }},
+};
+
+void PrintTo(const ObservationKind& kind, std::ostream* out) { *out << kind.env; }
+
+std::vector<std::vector<float>> observations(const ObservationKind& kind, int count) {
   std::vector<std::vector<float>> made;
-  for (int t = 0; t < count; ++t) {
-    const auto x = static_cast<float>(t % 37) * 0.01F;
-    made.push_back({x, -x, 0.5F * x, 0.05F - x});
-  }
+  for (int t = 0; t < count; ++t) made.push_back(kind.at(t));
   return made;
 }
 
@@ -90,18 +123,23 @@ void run_steps(HdcAgent& agent, const std::vector<std::vector<float>>& states, i
   }
 }
 
-class TrainingAllocations : public ::testing::TestWithParam<std::string> {};
+class TrainingAllocations
+    : public ::testing::TestWithParam<std::tuple<std::string, ObservationKind>> {};
 
 TEST_P(TrainingAllocations, AThousandTrainingStepsAllocateNothing) {
   if (!kCountsAllocations) GTEST_SKIP() << "a sanitizer's allocator is not interposed";
-  Config config = preset_for(GetParam());
-  apply_task_defaults(config, "CartPole-v1", GetParam());
-  HdcAgent agent(config, kObservationSize, 2, 0);
-  constexpr int kWarmUp = 2000;  // the replay buffer and every scratch reach their sizes
+  const auto& [algo, kind] = GetParam();
+  Config config = preset_for(algo);
+  apply_task_defaults(config, kind.env, algo);
+  HdcAgent agent(config, kind.size, 2, 0);
+  // Past every task's warm-up (Chain's BQHD: 20 episodes of 100 steps here) by 1000 steps, so that
+  // the replay buffer and every scratch reach their sizes.
+  constexpr int kWarmUp = 3000;
   constexpr int kCounted = 1000;
-  const auto states = observations(kWarmUp + kCounted + 1);
+  const auto states = observations(kind, kWarmUp + kCounted + 1);
   run_steps(agent, states, 0, kWarmUp);
 
+  allocations = 0;
   counting = true;
   run_steps(agent, states, kWarmUp, kCounted);
   counting = false;
@@ -109,7 +147,13 @@ TEST_P(TrainingAllocations, AThousandTrainingStepsAllocateNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(HdcAlgorithms, TrainingAllocations,
-                         ::testing::Values("qhd", "tqhd", "bqhd"), testing::CamelCaseName());
+                         ::testing::Combine(::testing::Values("qhd", "tqhd", "bqhd"),
+                                            ::testing::ValuesIn(kObservationKinds)),
+                         [](const auto& param_info) {
+                           std::string env = std::get<1>(param_info.param).env;
+                           std::erase_if(env, [](char c) { return c == '-'; });
+                           return std::get<0>(param_info.param) + "On" + env;
+                         });
 
 }  // namespace
 }  // namespace hdrl
