@@ -13,6 +13,7 @@
 #include <tuple>
 #include <vector>
 
+#include "../support/test_names.hpp"
 #include "hdrl/agents/algorithms.hpp"
 #include "hdrl/agents/hdc_agent.hpp"
 #include "hdrl/run/task_defaults.hpp"
@@ -150,9 +151,8 @@ INSTANTIATE_TEST_SUITE_P(HdcAlgorithms, TrainingAllocations,
                          ::testing::Combine(::testing::Values("qhd", "tqhd", "bqhd"),
                                             ::testing::ValuesIn(kObservationKinds)),
                          [](const auto& param_info) {
-                           std::string env = std::get<1>(param_info.param).env;
-                           std::erase_if(env, [](char c) { return c == '-'; });
-                           return std::get<0>(param_info.param) + "On" + env;
+                           return testing::camel_case(std::get<0>(param_info.param) + " on " +
+                                                      std::get<1>(param_info.param).env);
                          });
 
 }  // namespace
