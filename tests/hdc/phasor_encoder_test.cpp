@@ -216,7 +216,10 @@ TEST(PhasorEncoder, EncodesABatchWithARowThatIsNoThermometerByTheMatrixProduct) 
     kernels().phasor_features(view_of(phases), encoder.bias().data(), writable_view_of(expected));
     RowMatrix features;
     encoder.encode(states, features);
-    EXPECT_EQ(std::memcmp(features.data(), expected.data(), sizeof(float) * 3 * 640), 0)
+    ASSERT_EQ(features.size(), expected.size());
+    EXPECT_EQ(std::memcmp(features.data(), expected.data(),
+                          sizeof(float) * static_cast<std::size_t>(expected.size())),
+              0)
         << "entry 20 of 60 set to " << odd;
     EXPECT_EQ(features.row(1).array().isNaN().all(), std::isnan(odd));
   }
