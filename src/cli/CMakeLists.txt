@@ -14,7 +14,8 @@ add_executable(hdrl
   plot_command.cpp
   plot_script.cpp
   chosen_policy.cpp
-  render_command.cpp)
+  render_command.cpp
+  bench_command.cpp)
 target_link_libraries(hdrl PRIVATE hdrl::hdrl CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   ${hdrl_own_code})
 target_compile_definitions(hdrl PRIVATE HDRL_VERSION="${PROJECT_VERSION}")

@@ -15,5 +15,6 @@ void add_act_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace hdrl::cli

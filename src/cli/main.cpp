@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   hdrl::cli::add_experiment_command(app);
   hdrl::cli::add_plot_command(app);
   hdrl::cli::add_render_command(app);
+  hdrl::cli::add_bench_command(app);
   try {
     hdrl::kernels();  // a bad HDRL_KERNELS is named before any work starts
     reject_unknown_verb(app, argc, argv);
