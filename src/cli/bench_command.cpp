@@ -60,15 +60,16 @@ void check(const BenchArgs& args) {
   }
 }
 
-// A warm-up that ends before the updates begin would time steps that make none.
+// A warm-up that ends before the updates begin would time steps that make none. On stderr, so
+// that --json's stdout stays one object.
 void warn_of_late_updates(const AlgorithmUnderTest& tested, long long warmup) {
   const Config& config = tested.config;
   if (config.learning_starts_unit == CountUnit::episodes && config.learning_starts > 0) {
-    std::cout << fmt::format(
+    std::cerr << fmt::format(
         "note: {}'s updates start after {} episodes, which the {}-step warm-up may not reach\n",
         tested.algo, config.learning_starts, warmup);
   } else if (std::max<long long>(config.learning_starts, config.batch_size) > warmup) {
-    std::cout << fmt::format(
+    std::cerr << fmt::format(
         "note: {}'s updates start at step {}, after the {}-step warm-up: some timed steps make "
         "none\n",
         tested.algo, std::max(config.learning_starts, config.batch_size), warmup);
@@ -125,9 +126,7 @@ void run(const BenchArgs& args) {
   for (const std::string& algo : args.algos) {
     tested.push_back({algo, training_config(algo, args.env, args.config_file, args.sets), {}});
   }
-  if (!args.json) {
-    for (const AlgorithmUnderTest& t : tested) warn_of_late_updates(t, args.warmup);
-  }
+  for (const AlgorithmUnderTest& t : tested) warn_of_late_updates(t, args.warmup);
   ProgressLine progress;
   const auto count = static_cast<int>(tested.size());
   for (int rep = 0; rep < args.reps; ++rep) {

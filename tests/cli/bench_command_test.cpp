@@ -26,10 +26,16 @@ class BenchCommand : public testing::ScratchDirectoryTest {
     return testing::run_command("cd '" + dir_.string() + "' && '" + HDRL_COMMAND + "' bench " +
                                 arguments);
   }
+  // What the bench printed on stdout alone.
+  testing::CommandResult bench_stdout(const std::string& arguments) const {
+    return testing::run_command("(cd '" + dir_.string() + "' && '" + HDRL_COMMAND + "' bench " +
+                                arguments + " 2> /dev/null)");
+  }
 };
 
 TEST_F(BenchCommand, TimesEachAlgorithmInTheOrderGivenAndReportsEveryRepetitionAsJson) {
-  const auto result = bench(
+  // BQHD's Chain warm-up of 20 episodes outlasts 50 steps: its note goes to stderr.
+  const auto result = bench_stdout(
       "--algos qhd,bqhd --env Chain-10 --steps 200 --warmup 50 --reps 3 --set dim=256 --json");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const auto report = nlohmann::json::parse(result.output);
@@ -81,6 +87,8 @@ TEST_F(BenchCommand, SaysWhenTheUpdatesStartAfterTheWarmUp) {
   ASSERT_EQ(episodes.exit_code, 0) << episodes.output;
   EXPECT_THAT(episodes.output, HasSubstr("note: bqhd's updates start after 3 episodes, which the "
                                          "5-step warm-up may not reach"));
+  const auto json = bench("--algos qhd --steps 10 --warmup 5 --reps 1 --set dim=64 --json");
+  EXPECT_THAT(json.output, HasSubstr("note: qhd's updates start at step 32")) << "also with --json";
   const auto enough = bench("--algos qhd --steps 10 --warmup 32 --reps 1 --set dim=64");
   EXPECT_THAT(enough.output, Not(HasSubstr("note:")));
 }
