@@ -200,6 +200,15 @@ StepResult LunarLander::advance(int action) {
     case LunarLanderConfig::Reward::sparse_crash:
       if (!terminated) reward = 0.0;  // a terminating step already pays -100 or +100
       break;
+    case LunarLanderConfig::Reward::touchdown: {
+      const bool failed = terminated && !at_rest;  // a crash, or off the screen
+      // At rest counts too: a leg resting across a vertex of the terrain can read no contact.
+      const bool touched_down =
+          at_rest || (!failed && world.leg_contact(0) && world.leg_contact(1));
+      terminated = terminated || touched_down;
+      reward = touched_down ? kLunarLanderAtRestReward : 0.0;
+      break;
+    }
   }
   const StepInfo info{.landed = at_rest, .crashed = world.hull_touched_moon() && !at_rest};
   return {episode.observation, reward, terminated, false, info};

@@ -65,6 +65,10 @@ const std::vector<Registration>& registrations() {
        "LunarLander-v3 paying only its terminal outcomes, +100 at rest and -100 on a crash or "
        "off screen; LunarLander-v3's options",
        lunar_lander(LunarLanderConfig::Reward::sparse_crash)},
+      {"LunarLander-touchdown", 500,
+       "LunarLander-v3 paying +100 when both legs touch the ground with the hull clear, which "
+       "ends the episode, and 0 otherwise; LunarLander-v3's options",
+       lunar_lander(LunarLanderConfig::Reward::touchdown)},
       {"LunarLander-delayed", 500,
        "LunarLander-v3 paying its whole return on the episode's last step, truncated or not; "
        "LunarLander-v3's options",

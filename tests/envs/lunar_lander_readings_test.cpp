@@ -1,12 +1,15 @@
-// The paper's sparse LunarLander task read three ways beside LunarLander-v3: every reading
-// flies the same episode for the same seed and actions, and pays what its reading says.
+// The paper's sparse LunarLander task read four ways beside LunarLander-v3: every reading flies
+// the same episode for the same seed and actions (the touchdown reading ends it sooner), and pays
+// what its reading says.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -151,6 +154,50 @@ TEST(LunarLanderDelayed, PaysOnTheStepTheTimeLimitTruncates) {
   const double v3_first_500 = return_of(std::span(v3.steps).first(500));
   EXPECT_NE(v3_first_500, 0.0) << "the drift itself pays";
   EXPECT_EQ(rewards_of(delayed), paid_at_the_end(500, v3_first_500));
+}
+
+// The first step of v3's episode on which the lander comes to rest, or has both legs on the
+// ground and flies on; none if there is no such step.
+std::optional<std::size_t> first_touchdown(const Episode& v3) {
+  for (std::size_t i = 0; i < v3.steps.size(); ++i) {
+    const StepResult& step = v3.steps[i];
+    const bool both_legs = step.observation[6] == 1.0F && step.observation[7] == 1.0F;
+    if (step.info.landed == true || (both_legs && !step.terminated)) return i;
+  }
+  return std::nullopt;
+}
+
+TEST(LunarLanderTouchdown, PaysOneHundredOnTheStepBothLegsTouchAndEndsTheEpisodeThere) {
+  for (const std::uint64_t seed : {0U, 2U, 3U}) {
+    SCOPED_TRACE(seed);
+    const Episode v3 = fly("LunarLander-v3", seed, heuristic);
+    const std::optional<std::size_t> touchdown = first_touchdown(v3);
+    ASSERT_TRUE(touchdown) << "the heuristic lands";
+    ASSERT_LT(*touchdown + 1, v3.steps.size()) << "and v3's episode goes on to come to rest";
+    const Episode episode = replay("LunarLander-touchdown", seed, v3.actions);
+    ASSERT_EQ(episode.steps.size(), *touchdown + 1);
+    EXPECT_TRUE(episode.last().terminated);
+    EXPECT_EQ(rewards_of(episode), paid_at_the_end(episode.steps.size(), 100.0));
+    EXPECT_EQ(episode.last().observation, v3.steps[*touchdown].observation);
+    EXPECT_EQ(episode.last().info.landed, false) << "touching down is not yet coming to rest";
+  }
+}
+
+TEST(LunarLanderTouchdown, PaysNothingForACrashOrLeavingTheScreenWithoutATouchdown) {
+  for (const auto& [what, seed, policy] :
+       std::vector<std::tuple<const char*, std::uint64_t, Policy>>{
+           {"off screen", 0, off_screen}, {"random", 2, random_actions(2)}}) {
+    SCOPED_TRACE(what);
+    const Episode v3 = fly("LunarLander-v3", seed, policy);
+    ASSERT_FALSE(first_touchdown(v3)) << "a flight that never touches down on both legs";
+    ASSERT_TRUE(v3.last().terminated);
+    ASSERT_NE(v3.last().info.landed, true);
+    const Episode episode = replay("LunarLander-touchdown", seed, v3.actions);
+    EXPECT_EQ(episode.steps.size(), v3.steps.size());
+    EXPECT_TRUE(episode.last().terminated);
+    EXPECT_EQ(rewards_of(episode), std::vector<double>(v3.steps.size(), 0.0));
+    EXPECT_EQ(episode.last().info.crashed, v3.last().info.crashed);
+  }
 }
 
 TEST(LunarLanderReadings, FlyLunarLanderV3sEpisodeForTheSameSeedAndActions) {

@@ -387,6 +387,7 @@ TEST(LunarLanderSparse, IsTruncatedAtFiveHundredStepsLikeTheOtherReadingsAndV3At
   const std::uint64_t seed = testing::seed_with_a_weak_push();
   for (const auto& [name, limit] : {std::pair{"LunarLander-sparse", 500},
                                     {"LunarLander-sparse-crash", 500},
+                                    {"LunarLander-touchdown", 500},
                                     {"LunarLander-delayed", 500},
                                     {"LunarLander-v3", 1000}}) {
     SCOPED_TRACE(name);

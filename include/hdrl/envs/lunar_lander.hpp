@@ -17,8 +17,9 @@
 
 namespace hdrl {
 
-// The registered variants: "LunarLander-v3" and the paper's sparse task read three ways,
-// "LunarLander-sparse", "LunarLander-sparse-crash" and "LunarLander-delayed".
+// The registered variants: "LunarLander-v3" and the paper's sparse task read four ways,
+// "LunarLander-sparse", "LunarLander-sparse-crash", "LunarLander-delayed" and
+// "LunarLander-touchdown".
 inline bool is_lunar_lander(std::string_view env_name) {
   return env_name.starts_with("LunarLander-");
 }
@@ -33,6 +34,10 @@ struct LunarLanderConfig {
     // Only Gymnasium's terminal outcomes: +100 at rest, -100 on a crash or leaving the screen,
     // 0 on every other step.
     sparse_crash,
+    // The goal read as a touchdown: +100 on the first step with both legs on the ground and the
+    // hull clear (or at rest), which ends the episode; 0 on every other step, a crash or leaving
+    // the screen ending it too.
+    touchdown,
   };
   // LunarLander-delayed is `shaped` with its return held back by DelayedReward (wrappers.hpp),
   // which must see the time limit's truncation and so cannot live in the environment.
