@@ -134,6 +134,21 @@ const TaskDefault kDeepSeaEnsembleSize{
     "(docs/REPRODUCTION.md, tuning log)",
     kEnsembles};
 
+// LunarLander-touchdown pays 0 until the touchdown's +100: a prior of 5 in Q units, beside what
+// that reward is worth discounted over the 100-odd steps of a descent, keeps every sub-model
+// flying its prior's policy, which touches down less often than random actions do.
+const TaskDefault kTouchdownScale{
+    "obs_scale=2",
+    "with the prior below, BQHD's mean over episodes 301-400 was 33 on the tuning seeds and 19 "
+    "held out, against 4.2 and 4.6 with raw observations and a prior of 5; 3 gave 21 "
+    "(docs/REPRODUCTION.md, tuning log)",
+    kBqhd};
+const TaskDefault kTouchdownPrior{
+    "prior_scale=0.3",
+    "a spread of 0.3 in Q units: 33 over episodes 301-400 of the tuning seeds, 29 with 0.1, and "
+    "23 with 1 at raw scale (docs/REPRODUCTION.md, tuning log)",
+    kBqhd};
+
 const std::map<std::string_view, std::vector<TaskDefault>>& table() {
   static const std::map<std::string_view, std::vector<TaskDefault>> defaults{
       {"CartPole-v1", {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior}},
@@ -145,6 +160,7 @@ const std::map<std::string_view, std::vector<TaskDefault>>& table() {
        {kChainScale, kChainBqhdScale, kChainStep, kChainWarmUp, kChainBqhdWarmUp,
         kChainBqhdWarmUpUnit, kChainBqhdDiscount, kChainPrior}},
       {"DeepSea-N", {kDeepSeaScale, kDeepSeaStep, kDeepSeaPrior, kDeepSeaEnsembleSize}},
+      {"LunarLander-touchdown", {kTouchdownScale, kTouchdownPrior}},
   };
   return defaults;
 }
