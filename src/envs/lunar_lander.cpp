@@ -39,6 +39,8 @@ constexpr double kMainEngineYLocation = 4.0;  // px
 constexpr double kMainEngineFuel = 0.30;      // reward per step of the main engine at full power
 constexpr double kSideEngineFuel = 0.03;
 constexpr double kCrashReward = -100.0;
+// LunarLander-touchdown's goal pays what the other readings pay for rest.
+constexpr double kTouchdownReward = kLunarLanderAtRestReward;
 constexpr std::int64_t kWindIndexLow = -9999, kWindIndexHigh = 9999;
 
 enum Action { kNoop = 0, kLeftEngine = 1, kMainEngine = 2, kRightEngine = 3 };
@@ -206,7 +208,7 @@ StepResult LunarLander::advance(int action) {
       const bool touched_down =
           at_rest || (!failed && world.leg_contact(0) && world.leg_contact(1));
       terminated = terminated || touched_down;
-      reward = touched_down ? kLunarLanderAtRestReward : 0.0;
+      reward = touched_down ? kTouchdownReward : 0.0;
       break;
     }
   }
