@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "hdrl/error.hpp"
 
 namespace hdrl {
@@ -31,6 +33,14 @@ double StepSchedule::learning_rate() const {
           ? 1.0
           : static_cast<double>(state_.steps) / static_cast<double>(config_.learning_rate_decay);
   return config_.learning_rate * (1.0 + progress * (config_.learning_rate_final_ratio - 1.0));
+}
+
+std::optional<long long> first_update_step(const CommonConfig& config) {
+  const bool counts_episodes = config.learning_starts_unit == CountUnit::episodes;
+  if (counts_episodes && config.learning_starts > 0) return std::nullopt;
+  const long long past_warm_up = counts_episodes ? 1 : config.learning_starts + 1LL;
+  const long long earliest = std::max<long long>(config.batch_size, past_warm_up);
+  return (earliest + config.train_every - 1) / config.train_every * config.train_every;
 }
 
 StepDue StepSchedule::count_step(int replay_size) {

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "commands.hpp"
 #include "env_options.hpp"
 #include "hdrl/agents/algorithms.hpp"
+#include "hdrl/agents/step_schedule.hpp"
 #include "hdrl/envs/registry.hpp"
 #include "hdrl/error.hpp"
 #include "hdrl/experiment/statistics.hpp"
@@ -63,16 +65,16 @@ void check(const BenchArgs& args) {
 // A warm-up that ends before the updates begin would time steps that make none. On stderr, so
 // that --json's stdout stays one object.
 void warn_of_late_updates(const AlgorithmUnderTest& tested, long long warmup) {
-  const Config& config = tested.config;
-  if (config.learning_starts_unit == CountUnit::episodes && config.learning_starts > 0) {
+  const std::optional<long long> first_update = first_update_step(tested.config);
+  if (!first_update) {
     std::cerr << fmt::format(
         "note: {}'s updates start after {} episodes, which the {}-step warm-up may not reach\n",
-        tested.algo, config.learning_starts, warmup);
-  } else if (std::max<long long>(config.learning_starts, config.batch_size) > warmup) {
+        tested.algo, tested.config.learning_starts, warmup);
+  } else if (*first_update > warmup + 1) {
     std::cerr << fmt::format(
         "note: {}'s updates start at step {}, after the {}-step warm-up: some timed steps make "
         "none\n",
-        tested.algo, std::max(config.learning_starts, config.batch_size), warmup);
+        tested.algo, *first_update, warmup);
   }
 }
 

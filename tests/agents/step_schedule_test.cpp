@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <vector>
 
 namespace hdrl {
@@ -52,6 +53,36 @@ TEST(StepSchedule, WaitsForLearningStartsEpisodesToEndWhenCountingEpisodes) {
     if (step == 5 || step == 10) schedule.count_episode();  // episodes of 5 steps
   }
   EXPECT_EQ(due, (std::vector<long long>{12, 15}));
+}
+
+TEST(FirstUpdateStep, IsTheFirstStepCountStepTrainsOn) {
+  struct Case {
+    int batch_size, learning_starts, train_every;
+    CountUnit unit;
+  };
+  for (const Case& c : {Case{32, 0, 1, CountUnit::steps}, Case{4, 7, 3, CountUnit::steps},
+                        Case{64, 1000, 4, CountUnit::steps}, Case{64, 1000, 256, CountUnit::steps},
+                        Case{8, 20, 1, CountUnit::steps}, Case{4, 0, 3, CountUnit::episodes}}) {
+    SCOPED_TRACE(::testing::Message() << "B " << c.batch_size << ", learning_starts "
+                                      << c.learning_starts << ", train_every " << c.train_every);
+    CommonConfig config = schedule_config();
+    config.batch_size = c.batch_size;
+    config.learning_starts = c.learning_starts;
+    config.learning_starts_unit = c.unit;
+    config.train_every = c.train_every;
+    StepSchedule schedule(config);
+    const std::vector<long long> trained =
+        due_steps(schedule, 2000, [](StepDue due) { return due.train; });
+    ASSERT_FALSE(trained.empty());
+    EXPECT_EQ(first_update_step(config), trained.front());
+  }
+}
+
+TEST(FirstUpdateStep, IsNoneWhenTheWarmUpCountsEpisodes) {
+  CommonConfig config = schedule_config();
+  config.learning_starts = 3;
+  config.learning_starts_unit = CountUnit::episodes;
+  EXPECT_EQ(first_update_step(config), std::nullopt);
 }
 
 TEST(StepSchedule, ShrinksTheStepLinearlyOverLearningRateDecaySteps) {

@@ -89,7 +89,8 @@ TEST_F(BenchCommand, SaysWhenTheUpdatesStartAfterTheWarmUp) {
                                          "5-step warm-up may not reach"));
   const auto json = bench("--algos qhd --steps 10 --warmup 5 --reps 1 --set dim=64 --json");
   EXPECT_THAT(json.output, HasSubstr("note: qhd's updates start at step 32")) << "also with --json";
-  const auto enough = bench("--algos qhd --steps 10 --warmup 32 --reps 1 --set dim=64");
+  // Step 32 is the first timed step after a warm-up of 31, and it makes the first update.
+  const auto enough = bench("--algos qhd --steps 10 --warmup 31 --reps 1 --set dim=64");
   EXPECT_THAT(enough.output, Not(HasSubstr("note:")));
 }
 

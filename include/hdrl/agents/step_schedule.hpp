@@ -4,6 +4,8 @@
 // OffPolicyAlgorithm decides it for every agent: one schedule for the HDC agent and the DQNs,
 // its whole state in one place.
 
+#include <optional>
+
 #include "hdrl/config.hpp"
 #include "hdrl/rng.hpp"
 
@@ -24,6 +26,11 @@ struct StepDue {
   bool train = false;        // every train_every steps after the warm-up, with a full minibatch
   bool sync_target = false;  // every target_sync steps (target_sync_unit = steps)
 };
+
+// The step on which count_step first says train, the buffer holding every step so far: the first
+// multiple of train_every that holds a minibatch and lies past a warm-up of learning_starts steps.
+// None when the warm-up counts episodes, whose lengths decide it.
+std::optional<long long> first_update_step(const CommonConfig& config);
 
 class StepSchedule {
  public:
