@@ -20,7 +20,7 @@ void reject_unknown_verb(CLI::App& app, int argc, char** argv) {
     if (sub->get_name() == verb) return;
     known += (known.empty() ? "" : ", ") + sub->get_name();
   }
-  throw hdrl::Error("unknown verb '" + verb + "' (verbs: " + known + ")");
+  throw CLI::ValidationError("unknown verb '" + verb + "' (verbs: " + known + ")");
 }
 
 }  // namespace
@@ -46,8 +46,13 @@ int main(int argc, char** argv) {
     hdrl::kernels();  // a bad HDRL_KERNELS is named before any work starts
     reject_unknown_verb(app, argc, argv);
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::Success& e) {  // --help, --help-all, --version
     return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // CLI11's own report is two lines and an exit code of its numbering; give the one line
+    // every other bad input gets, and the usage exit code of POSIX tools.
+    std::cerr << "hdrl: error: " << e.what() << " (see --help)\n";
+    return 2;
   } catch (const hdrl::Error& e) {
     std::cerr << "hdrl: error: " << e.what() << '\n';
     return 1;

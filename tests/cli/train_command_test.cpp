@@ -7,6 +7,7 @@
 #include <string>
 
 #include "../support/command.hpp"
+#include "../support/lines.hpp"
 #include "../support/scratch_directory.hpp"
 #include "../support/test_names.hpp"
 
@@ -15,8 +16,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using testing::lines_of;
 using ::testing::Not;
 using testing::run_hdrl;
+using ::testing::StartsWith;
 
 class TrainCommand : public testing::ScratchDirectoryTest {};
 
@@ -265,6 +268,17 @@ TEST_F(TrainCommand, RejectsMalformedTomlNamingTheFile) {
   EXPECT_NE(result.exit_code, 0);
   EXPECT_THAT(result.output, HasSubstr("bad.toml:1"));
   EXPECT_THAT(result.output, HasSubstr("malformed TOML"));
+}
+
+TEST(HdrlCommand, ReportsACommandLineErrorInOneLineWithTheUsageExitCode) {
+  for (const char* arguments :
+       {"train --algo bqhd --episodes abc", "train --frob", "frobnicate", ""}) {
+    const auto result = run_hdrl(arguments);
+    EXPECT_EQ(result.exit_code, 2) << arguments;
+    ASSERT_EQ(lines_of(result.output).size(), 1u) << result.output;
+    EXPECT_THAT(result.output, StartsWith("hdrl: error: ")) << arguments;
+  }
+  EXPECT_THAT(run_hdrl("train --algo bqhd --episodes abc").output, HasSubstr("--episodes = abc"));
 }
 
 TEST(HdrlCommand, HasHelpOnEveryVerb) {
