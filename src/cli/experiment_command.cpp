@@ -318,9 +318,10 @@ void add_experiment_command(CLI::App& app) {
       ->delimiter(',')
       ->needs("--merge");
   cmd->footer(
-      "Trials run as separate `hdrl train` processes under DIR/trials/. A rerun skips the "
-      "finished ones and starts the unfinished ones over, so an interrupted experiment loses "
-      "nothing it had finished.");
+      "Trials run as separate `hdrl train` processes under DIR/trials/, each writing a "
+      "checkpoint every 100 episodes. A rerun skips the finished ones and continues the "
+      "unfinished ones from their checkpoints, so an interrupted experiment loses at most the "
+      "last 100 episodes of a trial.");
   cmd->callback([args] { run(*args); });
 }
 
