@@ -317,11 +317,12 @@ void add_experiment_command(CLI::App& app) {
                   "the others' settings have changed since")
       ->delimiter(',')
       ->needs("--merge");
-  cmd->footer(
+  cmd->footer(fmt::format(
       "Trials run as separate `hdrl train` processes under DIR/trials/, each writing a "
-      "checkpoint every 100 episodes. A rerun skips the finished ones and continues the "
+      "checkpoint every {0} episodes. A rerun skips the finished ones and continues the "
       "unfinished ones from their checkpoints, so an interrupted experiment loses at most the "
-      "last 100 episodes of a trial.");
+      "last {0} episodes of a trial.",
+      kTrialCheckpointEvery));
   cmd->callback([args] { run(*args); });
 }
 
