@@ -1,13 +1,35 @@
 #include "hdrl/experiment/run_progress.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <numeric>
+
+#include "hdrl/envs/registry.hpp"
 
 namespace hdrl {
 namespace {
 
 double seconds_between(RunProgress::Clock::time_point since, RunProgress::Clock::time_point now) {
   return std::chrono::duration<double>(now - since).count();
+}
+
+double mean(const std::vector<double>& values) {
+  return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+}
+
+struct FamilyMember {
+  std::string family;  // "DeepSea-N"
+  int size = 0;
+};
+
+std::optional<FamilyMember> family_member(const std::string& env) {
+  const std::string family = registered_name(env);
+  if (family == env) return std::nullopt;
+  const std::string_view digits = std::string_view(env).substr(family.size() - 1);
+  int size = 0;
+  std::from_chars(digits.data(), digits.data() + digits.size(), size);
+  return FamilyMember{family, size};
 }
 
 }  // namespace
@@ -19,13 +41,46 @@ void Forecast::add(const Trial& trial, double seconds) {
 }
 
 std::optional<double> Forecast::expected(const Trial& trial) const {
-  for (const std::string& key : {trial.algo + "/" + trial.env, trial.algo, std::string()}) {
-    if (const auto found = by_key_.find(key); found != by_key_.end()) {
-      const auto& list = found->second;
-      return std::accumulate(list.begin(), list.end(), 0.0) / static_cast<double>(list.size());
-    }
+  if (const auto found = by_key_.find(trial.algo + "/" + trial.env); found != by_key_.end()) {
+    return mean(found->second);
+  }
+  if (const auto extrapolated = extrapolated_over_sizes(trial)) return extrapolated;
+  for (const std::string& key : {trial.algo, std::string()}) {
+    if (const auto found = by_key_.find(key); found != by_key_.end()) return mean(found->second);
   }
   return std::nullopt;
+}
+
+// Least squares of log(seconds) on log(N) over the sizes finished, one point per size.
+std::optional<double> Forecast::extrapolated_over_sizes(const Trial& trial) const {
+  const auto member = family_member(trial.env);
+  if (!member) return std::nullopt;
+  std::vector<std::pair<double, double>> points;  // log N, log mean seconds
+  const std::string prefix = trial.algo + "/";
+  for (const auto& [key, seconds] : by_key_) {
+    if (!key.starts_with(prefix)) continue;
+    const auto other = family_member(key.substr(prefix.size()));
+    if (other && other->family == member->family) {
+      points.emplace_back(std::log(other->size), std::log(std::max(mean(seconds), 1e-3)));
+    }
+  }
+  if (points.size() < 2) return std::nullopt;
+  const double n = static_cast<double>(points.size());
+  double x_mean = 0.0;
+  double y_mean = 0.0;
+  for (const auto& [x, y] : points) {
+    x_mean += x / n;
+    y_mean += y / n;
+  }
+  double covariance = 0.0;
+  double variance = 0.0;
+  for (const auto& [x, y] : points) {
+    covariance += (x - x_mean) * (y - y_mean);
+    variance += (x - x_mean) * (x - x_mean);
+  }
+  if (variance == 0.0) return std::nullopt;
+  const double exponent = covariance / variance;
+  return std::exp(y_mean + exponent * (std::log(member->size) - x_mean));
 }
 
 RunProgress::RunProgress(std::vector<Trial> pending, std::size_t finished_before, int jobs,
@@ -38,10 +93,10 @@ RunProgress::RunProgress(std::vector<Trial> pending, std::size_t finished_before
 
 void RunProgress::started(std::size_t index, Clock::time_point at) { running_[index] = at; }
 
-void RunProgress::finished(std::size_t index, int exit_code, double seconds) {
+void RunProgress::finished(std::size_t index, int exit_code, double seconds, bool resumed) {
   running_.erase(index);
   ++done_;
-  if (exit_code == 0) forecast_.add(pending_[index], seconds);
+  if (exit_code == 0 && !resumed) forecast_.add(pending_[index], seconds);
 }
 
 RunStatus RunProgress::status(Clock::time_point now) const {

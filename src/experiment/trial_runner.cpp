@@ -53,7 +53,8 @@ void run_trials(const fs::path& program, const std::vector<Trial>& pending,
       .started = [&](std::size_t index) { progress.started(index, Clock::now()); },
       .finished =
           [&](std::size_t index, int exit_code, double seconds) {
-            progress.finished(index, exit_code, seconds);
+            const bool resumed = commands[index].append_to_log;
+            progress.finished(index, exit_code, seconds, resumed);
             if (events.finished) {
               events.finished(pending[index], exit_code, seconds, progress.status(Clock::now()));
             }

@@ -29,13 +29,34 @@ TEST(Forecast, TakesTheMeanOfTheSameAlgorithmAndEnvironmentFirst) {
   Forecast forecast;
   forecast.add(trial_of("qhd", "Chain-10"), 10.0);
   forecast.add(trial_of("qhd", "Chain-10"), 20.0);
-  forecast.add(trial_of("qhd", "Chain-20"), 90.0);
+  forecast.add(trial_of("qhd", "CartPole-v1"), 90.0);
   forecast.add(trial_of("bqhd", "Chain-10"), 1000.0);
   EXPECT_DOUBLE_EQ(*forecast.expected(trial_of("qhd", "Chain-10", 4)), 15.0);
-  // Chain-30: no trial of it finished; the other qhd trials stand in.
+  // Chain-30: no trial of it finished, nor of a second Chain size; the other qhd trials stand
+  // in.
   EXPECT_DOUBLE_EQ(*forecast.expected(trial_of("qhd", "Chain-30")), 40.0);
   // tqhd: none finished; every trial stands in.
   EXPECT_DOUBLE_EQ(*forecast.expected(trial_of("tqhd", "Chain-10")), 280.0);
+}
+
+TEST(Forecast, ExtrapolatesAFamilysFinishedSizesByAPowerLawInN) {
+  Forecast forecast;
+  // Seconds growing as N^2: 100 at N = 10, 400 at N = 20.
+  forecast.add(trial_of("bdqn", "DeepSea-10"), 90.0);
+  forecast.add(trial_of("bdqn", "DeepSea-10"), 110.0);
+  forecast.add(trial_of("bdqn", "DeepSea-20"), 400.0);
+  forecast.add(trial_of("bdqn", "Chain-40"), 1.0);
+  forecast.add(trial_of("qhd", "DeepSea-30"), 1.0);
+  EXPECT_NEAR(*forecast.expected(trial_of("bdqn", "DeepSea-40")), 1600.0, 1e-6);
+  EXPECT_NEAR(*forecast.expected(trial_of("bdqn", "DeepSea-15")), 225.0, 1e-6);
+}
+
+TEST(Forecast, NeedsTwoSizesOfAFamilyToExtrapolate) {
+  Forecast forecast;
+  forecast.add(trial_of("bdqn", "DeepSea-10"), 100.0);
+  forecast.add(trial_of("bdqn", "Chain-10"), 300.0);
+  // One size gives no slope: the mean of bdqn's trials stands in.
+  EXPECT_DOUBLE_EQ(*forecast.expected(trial_of("bdqn", "DeepSea-40")), 200.0);
 }
 
 class FourTrialsTwoAtATime : public ::testing::Test {
@@ -84,6 +105,17 @@ TEST_F(FourTrialsTwoAtATime, ForecastsFromTheFinishedTrialsOnlyNotTheFailedOnes)
   progress_.started(2, start_ + seconds(30));
   progress_.started(3, start_ + seconds(30));
   // Two trials of an expected 30 s each, both 10 s in: 40 s of work on two jobs.
+  EXPECT_DOUBLE_EQ(*progress_.status(start_ + seconds(40)).seconds_left, 20.0);
+}
+
+TEST_F(FourTrialsTwoAtATime, ForecastsFromWholeRunsOnlyNotTheRestOfAResumedOne) {
+  progress_.started(0, start_);
+  progress_.started(1, start_);
+  progress_.finished(0, 0, 1.0, /*resumed=*/true);
+  EXPECT_FALSE(progress_.status(start_ + seconds(1)).seconds_left.has_value());
+  progress_.finished(1, 0, 30.0);
+  progress_.started(2, start_ + seconds(30));
+  progress_.started(3, start_ + seconds(30));
   EXPECT_DOUBLE_EQ(*progress_.status(start_ + seconds(40)).seconds_left, 20.0);
 }
 

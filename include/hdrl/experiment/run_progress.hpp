@@ -24,13 +24,18 @@ struct RunStatus {
 };
 
 // A trial's expected time, from the finished trials' times: the mean of those of the same
-// algorithm and environment if any finished, else of the same algorithm, else of all of them.
+// algorithm and environment if any finished; else, for a member of a sized family (DeepSea-40),
+// the power law in N fitted to the means of the same algorithm's other sizes, if two or more
+// finished, since a larger size costs more steps and more per step; else the mean of the same
+// algorithm's trials; else of all of them.
 class Forecast {
  public:
   void add(const Trial& trial, double seconds);
   std::optional<double> expected(const Trial& trial) const;
 
  private:
+  std::optional<double> extrapolated_over_sizes(const Trial& trial) const;
+
   std::map<std::string, std::vector<double>> by_key_;
 };
 
@@ -44,8 +49,9 @@ class RunProgress {
               Clock::time_point start);
 
   void started(std::size_t index, Clock::time_point at);
-  // exit_code 0 is a finished trial; a failed one does not feed the forecast.
-  void finished(std::size_t index, int exit_code, double seconds);
+  // exit_code 0 is a finished trial; a failed one does not feed the forecast, nor does one
+  // continued from a checkpoint, whose seconds are only its last sitting's.
+  void finished(std::size_t index, int exit_code, double seconds, bool resumed = false);
 
   // The time left is the expected time of every trial not started and the expected rest of
   // every running one, shared among the jobs.
