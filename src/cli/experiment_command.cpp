@@ -82,8 +82,8 @@ std::string trial_outcome(const Trial& trial, int exit_code, double seconds) {
 }
 
 // One line per trial; on a terminal also a live line of the run's state below them.
-void run_with_progress(const std::vector<Trial>& pending, std::size_t finished_before, int jobs,
-                       const fs::path& out) {
+void run_with_progress(const std::vector<Trial>& pending, const std::vector<Trial>& finished_before,
+                       int jobs, const fs::path& out) {
   ProgressLine line;
   const TrialEvents events{
       .finished =
@@ -137,7 +137,7 @@ bool run_in_job(MpiJob& job, const ExperimentSpec& spec, const std::vector<Trial
       .tick = {}};
   const std::vector<std::string> failures = job.run_shared(plan, [&](std::size_t index) {
     try {
-      run_trials(fs::read_symlink("/proc/self/exe"), {trials[index]}, 0, 1, out, events);
+      run_trials(fs::read_symlink("/proc/self/exe"), {trials[index]}, {}, 1, out, events);
       return std::vector<std::string>{};
     } catch (const Error& failed) {
       return std::vector<std::string>{failed.what()};
@@ -255,7 +255,7 @@ void run(const ExperimentArgs& args) {
                      spec.name, args.quick ? " (quick)" : "", trials.size(),
                      trials.size() - pending.size(), jobs, out.string())
               << std::flush;
-    run_with_progress(pending, trials.size() - pending.size(), jobs, out);
+    run_with_progress(pending, finished_trials(trials, out), jobs, out);
   }
 
   std::vector<TrialResult> results;

@@ -129,6 +129,13 @@ std::vector<Trial> pending_trials(const std::vector<Trial>& trials, const fs::pa
   return pending;
 }
 
+std::vector<Trial> finished_trials(const std::vector<Trial>& trials, const fs::path& out) {
+  std::vector<Trial> finished;
+  std::copy_if(trials.begin(), trials.end(), std::back_inserter(finished),
+               [&](const Trial& trial) { return has_finished(out, trial); });
+  return finished;
+}
+
 bool has_resumable_checkpoint(const fs::path& out, const Trial& trial) {
   const fs::path directory = out / trial.directory();
   const auto arguments = recorded_arguments(directory);

@@ -91,6 +91,10 @@ RunProgress::RunProgress(std::vector<Trial> pending, std::size_t finished_before
       jobs_(jobs),
       start_(start) {}
 
+void RunProgress::finished_earlier(const Trial& trial, double seconds) {
+  forecast_.add(trial, seconds);
+}
+
 void RunProgress::started(std::size_t index, Clock::time_point at) { running_[index] = at; }
 
 void RunProgress::finished(std::size_t index, int exit_code, double seconds, bool resumed) {

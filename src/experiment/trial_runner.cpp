@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "hdrl/error.hpp"
@@ -25,10 +27,22 @@ std::string last_line(const fs::path& file) {
   return last;
 }
 
+// The whole run's time, over all its sittings, as its summary.json records it; nothing for a
+// summary without one, which only leaves the forecast to wait for a trial of this sitting.
+std::optional<double> recorded_wall_seconds(const fs::path& directory) {
+  std::ifstream in(directory / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (summary.is_discarded() || !summary.contains("wall_seconds") ||
+      !summary["wall_seconds"].is_number()) {
+    return std::nullopt;
+  }
+  return summary["wall_seconds"].get<double>();
+}
+
 }  // namespace
 
 void run_trials(const fs::path& program, const std::vector<Trial>& pending,
-                std::size_t finished_before, int jobs, const fs::path& out,
+                const std::vector<Trial>& finished_before, int jobs, const fs::path& out,
                 const TrialEvents& events) {
   std::vector<ChildCommand> commands;
   for (const Trial& trial : pending) {
@@ -47,7 +61,12 @@ void run_trials(const fs::path& program, const std::vector<Trial>& pending,
     // A resumed trial's log goes on after its earlier sittings', which say how it got there.
     commands.push_back({program, arguments, directory / "log.txt", resumed});
   }
-  RunProgress progress(pending, finished_before, jobs, Clock::now());
+  RunProgress progress(pending, finished_before.size(), jobs, Clock::now());
+  for (const Trial& trial : finished_before) {
+    if (const auto seconds = recorded_wall_seconds(out / trial.directory())) {
+      progress.finished_earlier(trial, *seconds);
+    }
+  }
   std::vector<std::string> failures;
   const ChildEvents child_events{
       .started = [&](std::size_t index) { progress.started(index, Clock::now()); },

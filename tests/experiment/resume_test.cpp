@@ -116,7 +116,7 @@ TEST_F(TrialDirectories, HasEveryTrialPendingBeforeAnyRan) {
   EXPECT_EQ(pending_trials(two_by_two(), dir_).size(), 4U);
 }
 
-TEST_F(TrialDirectories, SkipsTheFinishedTrialsAndKeepsTheOthersInOrder) {
+TEST_F(TrialDirectories, TellsTheFinishedTrialsFromThePendingOnesKeepingTheirOrder) {
   const std::vector<Trial> trials = two_by_two();
   finish(trials[0]);
   finish(trials[2]);
@@ -124,6 +124,10 @@ TEST_F(TrialDirectories, SkipsTheFinishedTrialsAndKeepsTheOthersInOrder) {
   ASSERT_EQ(pending.size(), 2U);
   EXPECT_EQ(pending[0].directory(), trials[1].directory());
   EXPECT_EQ(pending[1].directory(), trials[3].directory());
+  const std::vector<Trial> finished = finished_trials(trials, dir_);
+  ASSERT_EQ(finished.size(), 2U);
+  EXPECT_EQ(finished[0].directory(), trials[0].directory());
+  EXPECT_EQ(finished[1].directory(), trials[2].directory());
 }
 
 TEST_F(TrialDirectories, StartsOverATrialThatBeganButDidNotFinish) {

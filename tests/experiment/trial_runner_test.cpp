@@ -10,6 +10,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "../support/scratch_directory.hpp"
 #include "../support/trial_records.hpp"
@@ -37,7 +39,7 @@ const std::vector<Trial> kTrials{chain_trial(0), chain_trial(1)};
 class TrialRunner : public testing::ScratchDirectoryTest {};
 
 TEST_F(TrialRunner, RunsTheCommandWithEachTrialsArgumentsAndDirectory) {
-  run_trials("/bin/echo", kTrials, 0, 2, dir_, {});
+  run_trials("/bin/echo", kTrials, {}, 2, dir_, {});
   for (const Trial& trial : kTrials) {
     const fs::path directory = dir_ / trial.directory();
     EXPECT_EQ(read(directory / "log.txt"),
@@ -54,13 +56,13 @@ TEST_F(TrialRunner, ResumesATrialFromItsCheckpointAfterItsLogSoFar) {
   const fs::path directory = dir_ / trial.directory();
   testing::write_checkpoint(directory, testing::recorded_config_of(trial));
   std::ofstream(directory / "log.txt") << "the first sitting's output\n";
-  run_trials("/bin/echo", {trial}, 0, 1, dir_, {});
+  run_trials("/bin/echo", {trial}, {}, 1, dir_, {});
   EXPECT_EQ(read(directory / "log.txt"),
             fmt::format("the first sitting's output\ntrain --resume {}\n", directory.string()));
 }
 
 TEST_F(TrialRunner, RecordsTheIdentityThatARerunChecks) {
-  run_trials("/bin/true", kTrials, 0, 1, dir_, {});
+  run_trials("/bin/true", kTrials, {}, 1, dir_, {});
   for (const Trial& trial : kTrials) {
     testing::write_summary(dir_ / trial.directory(), testing::recorded_config_of(trial));
   }
@@ -78,8 +80,32 @@ TEST_F(TrialRunner, ReportsEachTrialAsItEndsCountingThoseFinishedBefore) {
           },
       .tick = {},
   };
-  run_trials("/bin/true", kTrials, 3, 1, dir_, events);
+  run_trials("/bin/true", kTrials, {chain_trial(2), chain_trial(3), chain_trial(4)}, 1, dir_,
+             events);
   EXPECT_EQ(done, (std::vector<std::size_t>{4, 5}));
+}
+
+TEST_F(TrialRunner, ForecastsFromTheTimesThatTrialsFinishedBeforeRecorded) {
+  // Two trials finished in an earlier sitting, in 100 s and 300 s by their summaries. When the
+  // first of this sitting's ends, at once, the second is expected to take the mean of the three,
+  // about 133 s: without the earlier ones, next to nothing.
+  const std::vector<Trial> before{chain_trial(2), chain_trial(3)};
+  for (const auto& [trial, seconds] : {std::pair{before[0], 100.0}, std::pair{before[1], 300.0}}) {
+    fs::create_directories(dir_ / trial.directory());
+    std::ofstream(dir_ / trial.directory() / "summary.json")
+        << nlohmann::json{{"wall_seconds", seconds}}.dump();
+  }
+  std::optional<double> first_left;
+  const TrialEvents events{
+      .finished =
+          [&](const Trial&, int, double, const RunStatus& status) {
+            if (!first_left) first_left = status.seconds_left;
+          },
+      .tick = {},
+  };
+  run_trials("/bin/true", kTrials, before, 1, dir_, events);
+  ASSERT_TRUE(first_left.has_value());
+  EXPECT_NEAR(*first_left, 400.0 / 3.0, 1.0);
 }
 
 TEST_F(TrialRunner, NamesTheLogOfEveryFailedTrialOnceAllHaveEnded) {
@@ -87,7 +113,7 @@ TEST_F(TrialRunner, NamesTheLogOfEveryFailedTrialOnceAllHaveEnded) {
   const TrialEvents events{
       .finished = [&](const Trial&, int, double, const RunStatus&) { ++ended; }, .tick = {}};
   try {
-    run_trials("/bin/false", kTrials, 0, 1, dir_, events);
+    run_trials("/bin/false", kTrials, {}, 1, dir_, events);
     FAIL() << "failed trials went unreported";
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("2 of 2 trials failed"));

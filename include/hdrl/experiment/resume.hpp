@@ -21,6 +21,9 @@ namespace hdrl {
 // for a finished trial that was run with other settings, naming the first key that differs.
 std::vector<Trial> pending_trials(const std::vector<Trial>& trials,
                                   const std::filesystem::path& out);
+// The others: the trials of `trials` that have finished in `out` with their settings.
+std::vector<Trial> finished_trials(const std::vector<Trial>& trials,
+                                   const std::filesystem::path& out);
 
 // Whether `trial`'s directory below `out` holds a whole checkpoint of an unfinished run with the
 // trial's settings, from which `hdrl train --resume` continues it. Call it before

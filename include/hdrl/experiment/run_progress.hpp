@@ -20,7 +20,8 @@ struct RunStatus {
   std::size_t running = 0;
   std::size_t left = 0;  // not started
   double elapsed_seconds = 0.0;
-  std::optional<double> seconds_left;  // unknown until a trial of this run has finished
+  // unknown until a trial has finished, in this sitting or with its time recorded in an earlier
+  std::optional<double> seconds_left;
 };
 
 // A trial's expected time, from the finished trials' times: the mean of those of the same
@@ -48,6 +49,9 @@ class RunProgress {
   RunProgress(std::vector<Trial> pending, std::size_t finished_before, int jobs,
               Clock::time_point start);
 
+  // A trial finished in an earlier sitting, with the whole time its run took: the forecast
+  // knows it before any trial of this sitting ends.
+  void finished_earlier(const Trial& trial, double seconds);
   void started(std::size_t index, Clock::time_point at);
   // exit_code 0 is a finished trial; a failed one does not feed the forecast, nor does one
   // continued from a checkpoint, whose seconds are only its last sitting's.

@@ -26,10 +26,11 @@ inline constexpr int kTrialCheckpointEvery = 100;
 // Runs `program` (the hdrl command) with each trial's train_arguments() and --out its
 // directory below `out`, `jobs` at a time, having recorded its identity there (resume.hpp); or,
 // for a trial with a checkpoint from the same arguments, `train --resume` its directory.
-// `finished_before` counts the experiment's trials already finished, for the progress. Throws
+// `finished_before` are the experiment's trials already finished in `out`: they count among the
+// done, and the times their summaries record feed the forecast from the start. Throws
 // hdrl::Error naming each failed trial's log and its last line, once all have ended.
 void run_trials(const std::filesystem::path& program, const std::vector<Trial>& pending,
-                std::size_t finished_before, int jobs, const std::filesystem::path& out,
-                const TrialEvents& events);
+                const std::vector<Trial>& finished_before, int jobs,
+                const std::filesystem::path& out, const TrialEvents& events);
 
 }  // namespace hdrl
