@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+
 namespace hdrl {
 namespace {
 
@@ -21,16 +23,27 @@ Trial trial_of(const std::string& algo, const std::string& env, std::uint64_t se
           .solve = std::nullopt};
 }
 
+struct FinishedTrial {
+  const char* algo;
+  const char* env;
+  double seconds;
+};
+
+Forecast forecast_after(std::initializer_list<FinishedTrial> finished) {
+  Forecast forecast;
+  for (const auto& [algo, env, time] : finished) forecast.add(trial_of(algo, env), time);
+  return forecast;
+}
+
 TEST(Forecast, KnowsNothingBeforeATrialFinished) {
   EXPECT_FALSE(Forecast().expected(trial_of("qhd", "Chain-10")).has_value());
 }
 
 TEST(Forecast, TakesTheMeanOfTheSameAlgorithmAndEnvironmentFirst) {
-  Forecast forecast;
-  forecast.add(trial_of("qhd", "Chain-10"), 10.0);
-  forecast.add(trial_of("qhd", "Chain-10"), 20.0);
-  forecast.add(trial_of("qhd", "CartPole-v1"), 90.0);
-  forecast.add(trial_of("bqhd", "Chain-10"), 1000.0);
+  const Forecast forecast = forecast_after({{"qhd", "Chain-10", 10.0},
+                                            {"qhd", "Chain-10", 20.0},
+                                            {"qhd", "CartPole-v1", 90.0},
+                                            {"bqhd", "Chain-10", 1000.0}});
   EXPECT_DOUBLE_EQ(*forecast.expected(trial_of("qhd", "Chain-10", 4)), 15.0);
   // Chain-30: no trial of it finished, nor of a second Chain size; the other qhd trials stand
   // in.
@@ -40,21 +53,20 @@ TEST(Forecast, TakesTheMeanOfTheSameAlgorithmAndEnvironmentFirst) {
 }
 
 TEST(Forecast, ExtrapolatesAFamilysFinishedSizesByAPowerLawInN) {
-  Forecast forecast;
-  // Seconds growing as N^2: 100 at N = 10, 400 at N = 20.
-  forecast.add(trial_of("bdqn", "DeepSea-10"), 90.0);
-  forecast.add(trial_of("bdqn", "DeepSea-10"), 110.0);
-  forecast.add(trial_of("bdqn", "DeepSea-20"), 400.0);
-  forecast.add(trial_of("bdqn", "Chain-40"), 1.0);
-  forecast.add(trial_of("qhd", "DeepSea-30"), 1.0);
+  // Seconds growing as N^2: 100 at N = 10, 400 at N = 20; another family's and another
+  // algorithm's trials play no part.
+  const Forecast forecast = forecast_after({{"bdqn", "DeepSea-10", 90.0},
+                                            {"bdqn", "DeepSea-10", 110.0},
+                                            {"bdqn", "DeepSea-20", 400.0},
+                                            {"bdqn", "Chain-40", 1.0},
+                                            {"qhd", "DeepSea-30", 1.0}});
   EXPECT_NEAR(*forecast.expected(trial_of("bdqn", "DeepSea-40")), 1600.0, 1e-6);
   EXPECT_NEAR(*forecast.expected(trial_of("bdqn", "DeepSea-15")), 225.0, 1e-6);
 }
 
 TEST(Forecast, NeedsTwoSizesOfAFamilyToExtrapolate) {
-  Forecast forecast;
-  forecast.add(trial_of("bdqn", "DeepSea-10"), 100.0);
-  forecast.add(trial_of("bdqn", "Chain-10"), 300.0);
+  const Forecast forecast =
+      forecast_after({{"bdqn", "DeepSea-10", 100.0}, {"bdqn", "Chain-10", 300.0}});
   // One size gives no slope: the mean of bdqn's trials stands in.
   EXPECT_DOUBLE_EQ(*forecast.expected(trial_of("bdqn", "DeepSea-40")), 200.0);
 }
