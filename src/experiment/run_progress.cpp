@@ -29,6 +29,7 @@ std::optional<FamilyMember> family_member(const std::string& env) {
   const std::string_view digits = std::string_view(env).substr(family.size() - 1);
   int size = 0;
   std::from_chars(digits.data(), digits.data() + digits.size(), size);
+  if (size <= 0) return std::nullopt;  // no power of it
   return FamilyMember{family, size};
 }
 
@@ -97,10 +98,10 @@ void RunProgress::finished_earlier(const Trial& trial, double seconds) {
 
 void RunProgress::started(std::size_t index, Clock::time_point at) { running_[index] = at; }
 
-void RunProgress::finished(std::size_t index, int exit_code, double seconds, bool resumed) {
+void RunProgress::finished(std::size_t index, int exit_code, std::optional<double> run_seconds) {
   running_.erase(index);
   ++done_;
-  if (exit_code == 0 && !resumed) forecast_.add(pending_[index], seconds);
+  if (exit_code == 0 && run_seconds) forecast_.add(pending_[index], *run_seconds);
 }
 
 RunStatus RunProgress::status(Clock::time_point now) const {

@@ -72,8 +72,11 @@ void run_trials(const fs::path& program, const std::vector<Trial>& pending,
       .started = [&](std::size_t index) { progress.started(index, Clock::now()); },
       .finished =
           [&](std::size_t index, int exit_code, double seconds) {
+            // A resumed trial's sitting is only the end of its run; its summary has the whole.
             const bool resumed = commands[index].append_to_log;
-            progress.finished(index, exit_code, seconds, resumed);
+            progress.finished(
+                index, exit_code,
+                resumed ? recorded_wall_seconds(commands[index].log.parent_path()) : seconds);
             if (events.finished) {
               events.finished(pending[index], exit_code, seconds, progress.status(Clock::now()));
             }

@@ -120,10 +120,10 @@ TEST_F(FourTrialsTwoAtATime, ForecastsFromTheFinishedTrialsOnlyNotTheFailedOnes)
   EXPECT_DOUBLE_EQ(*progress_.status(start_ + seconds(40)).seconds_left, 20.0);
 }
 
-TEST_F(FourTrialsTwoAtATime, ForecastsFromWholeRunsOnlyNotTheRestOfAResumedOne) {
+TEST_F(FourTrialsTwoAtATime, ForecastsFromTrialsWhoseWholeRunsTimeIsKnownOnly) {
   progress_.started(0, start_);
   progress_.started(1, start_);
-  progress_.finished(0, 0, 1.0, /*resumed=*/true);
+  progress_.finished(0, 0, std::nullopt);
   EXPECT_FALSE(progress_.status(start_ + seconds(1)).seconds_left.has_value());
   progress_.finished(1, 0, 30.0);
   progress_.started(2, start_ + seconds(30));

@@ -36,7 +36,31 @@ Trial chain_trial(std::uint64_t seed) {
 
 const std::vector<Trial> kTrials{chain_trial(0), chain_trial(1)};
 
-class TrialRunner : public testing::ScratchDirectoryTest {};
+class TrialRunner : public testing::ScratchDirectoryTest {
+ protected:
+  // The time a finished run's summary.json records, over all its sittings.
+  void record_wall_seconds(const Trial& trial, double seconds) const {
+    fs::create_directories(dir_ / trial.directory());
+    std::ofstream(dir_ / trial.directory() / "summary.json")
+        << nlohmann::json{{"wall_seconds", seconds}}.dump();
+  }
+
+  // The forecast of the time left as the first trial of this sitting ends.
+  std::optional<double> time_left_after_the_first(const std::vector<Trial>& finished_before) {
+    std::optional<double> left;
+    bool first = true;
+    const TrialEvents events{
+        .finished =
+            [&](const Trial&, int, double, const RunStatus& status) {
+              if (first) left = status.seconds_left;
+              first = false;
+            },
+        .tick = {},
+    };
+    run_trials("/bin/true", kTrials, finished_before, 1, dir_, events);
+    return left;
+  }
+};
 
 TEST_F(TrialRunner, RunsTheCommandWithEachTrialsArgumentsAndDirectory) {
   run_trials("/bin/echo", kTrials, {}, 2, dir_, {});
@@ -86,26 +110,25 @@ TEST_F(TrialRunner, ReportsEachTrialAsItEndsCountingThoseFinishedBefore) {
 }
 
 TEST_F(TrialRunner, ForecastsFromTheTimesThatTrialsFinishedBeforeRecorded) {
-  // Two trials finished in an earlier sitting, in 100 s and 300 s by their summaries. When the
-  // first of this sitting's ends, at once, the second is expected to take the mean of the three,
-  // about 133 s: without the earlier ones, next to nothing.
+  // Two trials finished in an earlier sitting, in 100 s and 300 s. When the first of this
+  // sitting's ends, at once, the second is expected to take the mean of the three, about 133 s:
+  // without the earlier ones, next to nothing.
   const std::vector<Trial> before{chain_trial(2), chain_trial(3)};
-  for (const auto& [trial, seconds] : {std::pair{before[0], 100.0}, std::pair{before[1], 300.0}}) {
-    fs::create_directories(dir_ / trial.directory());
-    std::ofstream(dir_ / trial.directory() / "summary.json")
-        << nlohmann::json{{"wall_seconds", seconds}}.dump();
-  }
-  std::optional<double> first_left;
-  const TrialEvents events{
-      .finished =
-          [&](const Trial&, int, double, const RunStatus& status) {
-            if (!first_left) first_left = status.seconds_left;
-          },
-      .tick = {},
-  };
-  run_trials("/bin/true", kTrials, before, 1, dir_, events);
-  ASSERT_TRUE(first_left.has_value());
-  EXPECT_NEAR(*first_left, 400.0 / 3.0, 1.0);
+  record_wall_seconds(before[0], 100.0);
+  record_wall_seconds(before[1], 300.0);
+  const std::optional<double> left = time_left_after_the_first(before);
+  ASSERT_TRUE(left.has_value());
+  EXPECT_NEAR(*left, 400.0 / 3.0, 1.0);
+}
+
+TEST_F(TrialRunner, ForecastsFromAResumedTrialsWholeRunNotItsLastSitting) {
+  const Trial& resumed = kTrials.front();
+  write_trial_identity(dir_, resumed);
+  testing::write_checkpoint(dir_ / resumed.directory(), testing::recorded_config_of(resumed));
+  record_wall_seconds(resumed, 500.0);
+  const std::optional<double> left = time_left_after_the_first({});
+  ASSERT_TRUE(left.has_value());
+  EXPECT_DOUBLE_EQ(*left, 500.0) << "the second trial, expected to take as long as the first";
 }
 
 TEST_F(TrialRunner, NamesTheLogOfEveryFailedTrialOnceAllHaveEnded) {

@@ -53,9 +53,9 @@ class RunProgress {
   // knows it before any trial of this sitting ends.
   void finished_earlier(const Trial& trial, double seconds);
   void started(std::size_t index, Clock::time_point at);
-  // exit_code 0 is a finished trial; a failed one does not feed the forecast, nor does one
-  // continued from a checkpoint, whose seconds are only its last sitting's.
-  void finished(std::size_t index, int exit_code, double seconds, bool resumed = false);
+  // exit_code 0 is a finished trial, whose whole run took run_seconds over all its sittings if
+  // known; a failed one, or one of unknown time, does not feed the forecast.
+  void finished(std::size_t index, int exit_code, std::optional<double> run_seconds);
 
   // The time left is the expected time of every trial not started and the expected rest of
   // every running one, shared among the jobs.
