@@ -255,7 +255,7 @@ void run(const ExperimentArgs& args) {
                      spec.name, args.quick ? " (quick)" : "", trials.size(),
                      trials.size() - pending.size(), jobs, out.string())
               << std::flush;
-    run_with_progress(pending, finished_trials(trials, out), jobs, out);
+    run_with_progress(pending, finished_trials(trials, pending), jobs, out);
   }
 
   std::vector<TrialResult> results;

@@ -58,11 +58,16 @@ Config config_of(const Trial& trial) {
   return training_config(trial.algo, trial.env, {}, trial.sets);
 }
 
+// A finished run's summary.json; a discarded value if it is missing or unreadable.
+nlohmann::json read_summary(const fs::path& directory) {
+  std::ifstream in(directory / "summary.json");
+  return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+}
+
 // The config a finished run records in its summary.json; throws hdrl::Error if it has none that
 // this build reads.
 Config recorded_config(const fs::path& directory) {
-  std::ifstream in(directory / "summary.json");
-  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  const nlohmann::json summary = read_summary(directory);
   if (summary.is_discarded() || !summary.contains("config")) {
     throw Error("its summary.json records no config");
   }
@@ -129,11 +134,23 @@ std::vector<Trial> pending_trials(const std::vector<Trial>& trials, const fs::pa
   return pending;
 }
 
-std::vector<Trial> finished_trials(const std::vector<Trial>& trials, const fs::path& out) {
+std::vector<Trial> finished_trials(const std::vector<Trial>& trials,
+                                   const std::vector<Trial>& pending) {
+  std::set<fs::path> unfinished;
+  for (const Trial& trial : pending) unfinished.insert(trial.directory());
   std::vector<Trial> finished;
   std::copy_if(trials.begin(), trials.end(), std::back_inserter(finished),
-               [&](const Trial& trial) { return has_finished(out, trial); });
+               [&](const Trial& trial) { return !unfinished.contains(trial.directory()); });
   return finished;
+}
+
+std::optional<double> recorded_wall_seconds(const fs::path& out, const Trial& trial) {
+  const nlohmann::json summary = read_summary(out / trial.directory());
+  if (summary.is_discarded() || !summary.contains("wall_seconds") ||
+      !summary["wall_seconds"].is_number()) {
+    return std::nullopt;
+  }
+  return summary["wall_seconds"].get<double>();
 }
 
 bool has_resumable_checkpoint(const fs::path& out, const Trial& trial) {

@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 
 #include <fstream>
-#include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 
 #include "hdrl/error.hpp"
@@ -25,18 +23,6 @@ std::string last_line(const fs::path& file) {
     if (!line.empty()) last = line;
   }
   return last;
-}
-
-// The whole run's time, over all its sittings, as its summary.json records it; nothing for a
-// summary without one, which only leaves the forecast to wait for a trial of this sitting.
-std::optional<double> recorded_wall_seconds(const fs::path& directory) {
-  std::ifstream in(directory / "summary.json");
-  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (summary.is_discarded() || !summary.contains("wall_seconds") ||
-      !summary["wall_seconds"].is_number()) {
-    return std::nullopt;
-  }
-  return summary["wall_seconds"].get<double>();
 }
 
 }  // namespace
@@ -63,7 +49,7 @@ void run_trials(const fs::path& program, const std::vector<Trial>& pending,
   }
   RunProgress progress(pending, finished_before.size(), jobs, Clock::now());
   for (const Trial& trial : finished_before) {
-    if (const auto seconds = recorded_wall_seconds(out / trial.directory())) {
+    if (const auto seconds = recorded_wall_seconds(out, trial)) {
       progress.finished_earlier(trial, *seconds);
     }
   }
@@ -74,9 +60,8 @@ void run_trials(const fs::path& program, const std::vector<Trial>& pending,
           [&](std::size_t index, int exit_code, double seconds) {
             // A resumed trial's sitting is only the end of its run; its summary has the whole.
             const bool resumed = commands[index].append_to_log;
-            progress.finished(
-                index, exit_code,
-                resumed ? recorded_wall_seconds(commands[index].log.parent_path()) : seconds);
+            progress.finished(index, exit_code,
+                              resumed ? recorded_wall_seconds(out, pending[index]) : seconds);
             if (events.finished) {
               events.finished(pending[index], exit_code, seconds, progress.status(Clock::now()));
             }

@@ -124,7 +124,7 @@ TEST_F(TrialDirectories, TellsTheFinishedTrialsFromThePendingOnesKeepingTheirOrd
   ASSERT_EQ(pending.size(), 2U);
   EXPECT_EQ(pending[0].directory(), trials[1].directory());
   EXPECT_EQ(pending[1].directory(), trials[3].directory());
-  const std::vector<Trial> finished = finished_trials(trials, dir_);
+  const std::vector<Trial> finished = finished_trials(trials, pending);
   ASSERT_EQ(finished.size(), 2U);
   EXPECT_EQ(finished[0].directory(), trials[0].directory());
   EXPECT_EQ(finished[1].directory(), trials[2].directory());

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "hdrl/experiment/experiment_spec.hpp"
@@ -21,14 +22,18 @@ namespace hdrl {
 // for a finished trial that was run with other settings, naming the first key that differs.
 std::vector<Trial> pending_trials(const std::vector<Trial>& trials,
                                   const std::filesystem::path& out);
-// The others: the trials of `trials` that have finished in `out` with their settings.
+// The others: the trials of `trials` not among `pending`, pending_trials' answer for them.
 std::vector<Trial> finished_trials(const std::vector<Trial>& trials,
-                                   const std::filesystem::path& out);
+                                   const std::vector<Trial>& pending);
 
 // Whether `trial`'s directory below `out` holds a whole checkpoint of an unfinished run with the
 // trial's settings, from which `hdrl train --resume` continues it. Call it before
 // write_trial_identity.
 bool has_resumable_checkpoint(const std::filesystem::path& out, const Trial& trial);
+
+// The time a finished trial's whole run took, over all its sittings, as its summary.json records
+// it; nothing if it records none.
+std::optional<double> recorded_wall_seconds(const std::filesystem::path& out, const Trial& trial);
 
 // Records, before it runs, the arguments of `trial` in its directory below `out`.
 void write_trial_identity(const std::filesystem::path& out, const Trial& trial);
