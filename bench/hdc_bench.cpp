@@ -131,10 +131,10 @@ void BM_TdUpdate(benchmark::State& state) {
   // Grouped by action, as ReplayBuffer::sample hands them over.
   for (int b = 0; b < kBatch; ++b) actions[static_cast<std::size_t>(b)] = b * kActions / kBatch;
   const std::vector<float> rewards(kBatch, 1.0F);
-  const std::vector<std::uint8_t> terminated(kBatch, 0);
-  const EncodedBatch batch{features, next_features, actions, rewards, terminated, nullptr};
+  const std::vector<float> discounts(kBatch, 0.99F);
+  const EncodedBatch batch{features, next_features, actions, rewards, discounts, nullptr};
   for (auto _ : state) {
-    ensemble.td_update(batch, 1e-6F, 0.99F);
+    ensemble.td_update(batch, 1e-6F);
     benchmark::DoNotOptimize(ensemble.weights().data());
   }
   // Online Q and the update touch only the taken action's rows; the target needs all m.

@@ -29,6 +29,7 @@ struct CommonConfig {
   int learning_rate_decay = 0;
   double learning_rate_final_ratio = 1.0;  // 1: the step stays at learning_rate
   double gamma = 0.99;
+  int n_step = 1;  // transitions in a TD target before its bootstrap
   int batch_size = 32;
   int learning_starts = 0;
   CountUnit learning_starts_unit = CountUnit::steps;

@@ -28,8 +28,9 @@ static_assert(std::endian::native == std::endian::little,
 
 // The layout's version, which a checkpoint file records. 1: every stored observation as its n
 // values. 2: a replay buffer whose observations are all one-hot stores each as its one entry.
+// 3: the replay buffer records where each episode starts (for targets over several steps).
 // A reader reads every version up to its own.
-inline constexpr std::uint32_t kFormatVersion = 2;
+inline constexpr std::uint32_t kFormatVersion = 3;
 
 template <typename T>
 concept Number = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;

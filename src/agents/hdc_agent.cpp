@@ -62,7 +62,7 @@ void HdcAgent::on_stored(int slot, const Transition& transition) {
 void HdcAgent::encode_minibatch() {
   const int batch = common().batch_size;
   if (config_.pre_encode) {
-    features_.gather(minibatch_.slots, batch_features_);
+    features_.gather(minibatch_.slots, minibatch_.last_slots, batch_features_);
     return;
   }
   if (config_.batch_encode) {
@@ -84,13 +84,12 @@ void HdcAgent::encode_minibatch() {
 
 void HdcAgent::update_ensemble(const EncodedBatch& batch) {
   const auto step_size = static_cast<float>(learning_rate());
-  const auto gamma = static_cast<float>(common().gamma);
   if (config_.stacked) {
-    ensemble_.td_update(batch, step_size, gamma);
+    ensemble_.td_update(batch, step_size);
     return;
   }
   for (int member = 0; member < common().ensemble_size; ++member) {
-    ensemble_.td_update_member(member, batch, step_size, gamma);
+    ensemble_.td_update_member(member, batch, step_size);
   }
 }
 
@@ -103,7 +102,7 @@ void HdcAgent::learn() {
       .next_features = batch_features_.bottomRows(batch),
       .actions = minibatch_.actions,
       .rewards = minibatch_.rewards,
-      .terminated = minibatch_.terminated,
+      .discounts = minibatch_.discounts,
       .masks = replay().masks_all_ones() ? nullptr : &minibatch_.masks,
   };
   update_ensemble(encoded);

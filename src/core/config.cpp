@@ -64,6 +64,10 @@ std::vector<ConfigKey> make_keys() {
        "steps; 1 = a constant step",
        Range{0, 1}, "1"},
       {"gamma", &Config::gamma, "discount", Range{0, 1}},
+      {"n_step", &Config::n_step,
+       "transitions in a TD target: r_t + gamma r_t+1 + ... + gamma^(n-1) r_t+n-1 + gamma^n "
+       "max_a Q(s_t+n, a), cut short where the episode ends; 1 = the one-step target of Eq. 4",
+       Range{1, 1000}, "1"},
       {"batch_size", &Config::batch_size, "transitions per training update", Range{1, 1 << 16}},
       {"learning_starts", &Config::learning_starts,
        "environment steps before the first training update (the updates wait for a full "

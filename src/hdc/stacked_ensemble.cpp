@@ -58,16 +58,15 @@ void StackedEnsemble::member_q_values(int member,
   }
 }
 
-void StackedEnsemble::td_update(const EncodedBatch& batch, float learning_rate, float gamma) {
+void StackedEnsemble::td_update(const EncodedBatch& batch, float learning_rate) {
   const Eigen::OuterStride<> row_stride(weights_.cols());
   update_rows(RowsView(weights_.data(), weights_.rows(), weights_.cols(), row_stride),
               ConstRowsView(target_weights_.data(), target_weights_.rows(), target_weights_.cols(),
                             row_stride),
-              0, members_, batch, learning_rate, gamma);
+              0, members_, batch, learning_rate);
 }
 
-void StackedEnsemble::td_update_member(int member, const EncodedBatch& batch, float learning_rate,
-                                       float gamma) {
+void StackedEnsemble::td_update_member(int member, const EncodedBatch& batch, float learning_rate) {
   if (member < 0 || member >= members_) {
     throw Error(fmt::format("sub-model {} does not exist (k = {})", member, members_));
   }
@@ -77,12 +76,12 @@ void StackedEnsemble::td_update_member(int member, const EncodedBatch& batch, fl
   update_rows(RowsView(weights_.data() + first, actions_, weights_.cols(), member_stride),
               ConstRowsView(target_weights_.data() + first, actions_, target_weights_.cols(),
                             member_stride),
-              member, 1, batch, learning_rate, gamma);
+              member, 1, batch, learning_rate);
 }
 
 void StackedEnsemble::update_rows(RowsView weights, ConstRowsView target, Eigen::Index first_member,
                                   Eigen::Index count, const EncodedBatch& batch,
-                                  float learning_rate, float gamma) {
+                                  float learning_rate) {
   const Eigen::Index batch_size = batch.features.rows();
   const float inv_dim = 1.0F / static_cast<float>(dim_);
   const Eigen::Index k = count;
@@ -110,12 +109,13 @@ void StackedEnsemble::update_rows(RowsView weights, ConstRowsView target, Eigen:
   coefficients_.resize(k, batch_size);
   for (Eigen::Index b = 0; b < batch_size; ++b) {
     const float reward = batch.rewards[static_cast<std::size_t>(b)];
-    const bool terminal = batch.terminated[static_cast<std::size_t>(b)] != 0;
+    const float discount = batch.discounts[static_cast<std::size_t>(b)];
     for (Eigen::Index i = 0; i < k; ++i) {
       float best_next = target_q_(b, i);
       for (Eigen::Index a = 1; a < actions_; ++a)
         best_next = std::max(best_next, target_q_(b, a * k + i));
-      const float target_value = reward + (terminal ? 0.0F : gamma * best_next * inv_dim);
+      const float target_value =
+          reward + (discount == 0.0F ? 0.0F : discount * best_next * inv_dim);
       const float mask = batch.masks == nullptr ? 1.0F : (*batch.masks)(b, first_member + i);
       coefficients_(i, b) = learning_rate * mask * (target_value - online_q_(b, i) * inv_dim);
     }

@@ -47,16 +47,24 @@ Eigen::Map<const Eigen::RowVectorXf> FeatureStore::row(int slot, int which) cons
   return Eigen::Map<const Eigen::RowVectorXf>(values_.data() + offset, width_);
 }
 
-void FeatureStore::gather(std::span<const int> slots, RowMatrix& out) const {
+void FeatureStore::gather(std::span<const int> slots, std::span<const int> next_slots,
+                          RowMatrix& out) const {
   const auto batch = static_cast<Eigen::Index>(slots.size());
-  out.resize(2 * batch, width_);
-  for (Eigen::Index b = 0; b < batch; ++b) {
-    const int slot = slots[static_cast<std::size_t>(b)];
+  if (next_slots.size() != slots.size()) {
+    throw Error(fmt::format("feature store gathers {} states but {} next states", slots.size(),
+                            next_slots.size()));
+  }
+  const auto checked = [this](int slot) {
     if (slot < 0 || slot >= filled_) {
       throw Error(fmt::format("feature store holds {} slots, asked for slot {}", filled_, slot));
     }
-    out.row(b) = row(slot, 0);
-    out.row(batch + b) = row(slot, 1);
+    return slot;
+  };
+  out.resize(2 * batch, width_);
+  for (Eigen::Index b = 0; b < batch; ++b) {
+    const auto i = static_cast<std::size_t>(b);
+    out.row(b) = row(checked(slots[i]), 0);
+    out.row(batch + b) = row(checked(next_slots[i]), 1);
   }
 }
 

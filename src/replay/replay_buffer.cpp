@@ -98,6 +98,7 @@ ReplayBuffer::ReplayBuffer(int capacity, int observation_size, int members, doub
       actions_(static_cast<std::size_t>(capacity)),
       rewards_(static_cast<std::size_t>(capacity)),
       terminated_(static_cast<std::size_t>(capacity)),
+      episode_starts_(static_cast<std::size_t>(capacity)),
       mask_bits_(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(members), true),
       episode_mask_(static_cast<std::size_t>(members), 1) {}
 
@@ -118,6 +119,8 @@ int ReplayBuffer::add(std::span<const float> state, int action, double reward,
   actions_[slot] = static_cast<std::uint16_t>(action);
   rewards_[slot] = static_cast<float>(reward);
   terminated_[slot] = terminated ? 1 : 0;
+  episode_starts_[slot] = episode_starting_;
+  episode_starting_ = false;
   if (!masks_all_ones()) draw_mask(mask_rng, slot);
   next_ = (next_ + 1) % capacity_;
   size_ = std::min(size_ + 1, capacity_);
@@ -171,7 +174,7 @@ void ReplayBuffer::draw_mask(Pcg64& mask_rng, std::size_t slot) {
   }
 }
 
-void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
+void ReplayBuffer::sample(int batch_size, ReturnHorizon horizon, Pcg64& rng, Minibatch& out) const {
   if (size_ == 0) throw Error("cannot sample from an empty replay buffer");
   if (batch_size <= 0)
     throw Error(fmt::format("a minibatch needs a positive size, got {}", batch_size));
@@ -180,7 +183,8 @@ void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
   out.next_states.resize(batch_size, observation_size_);
   out.actions.resize(count);
   out.rewards.resize(count);
-  out.terminated.resize(count);
+  out.discounts.resize(count);
+  out.last_slots.resize(count);
   out.masks.resize(batch_size, members_);
   sampled_.resize(count);
   for (auto& index : sampled_) index = static_cast<int>(rng.integers(0, size_));
@@ -197,14 +201,33 @@ void ReplayBuffer::sample(int batch_size, Pcg64& rng, Minibatch& out) const {
   for (int b = 0; b < batch_size; ++b) {
     const int index = sampled_[static_cast<std::size_t>(b)];
     const auto slot = static_cast<std::size_t>(index);
-    const auto row = static_cast<std::size_t>(b);
     states_.copy_row(index, out.states.row(b));
-    copy_next_state(index, out.next_states.row(b));
-    out.actions[row] = actions_[slot];
-    out.rewards[row] = rewards_[slot];
-    out.terminated[row] = terminated_[slot];
+    out.actions[static_cast<std::size_t>(b)] = actions_[slot];
+    gather_return(index, horizon, b, out);
     for (int i = 0; i < members_; ++i) out.masks(b, i) = mask_bit(slot, i) ? 1.0F : 0.0F;
   }
+}
+
+bool ReplayBuffer::continues_episode(int slot) const {
+  if (slot == newest_slot()) return false;
+  const auto following = static_cast<std::size_t>((slot + 1) % capacity_);
+  return !next_state_apart_[static_cast<std::size_t>(slot)] && !episode_starts_[following];
+}
+
+void ReplayBuffer::gather_return(int slot, ReturnHorizon horizon, int row, Minibatch& out) const {
+  float sum = 0.0F;
+  float discount = 1.0F;
+  for (int step = 0;; ++step) {
+    const auto at = static_cast<std::size_t>(slot);
+    sum += discount * rewards_[at];
+    discount = terminated_[at] != 0 ? 0.0F : discount * horizon.gamma;
+    if (terminated_[at] != 0 || step + 1 == horizon.steps || !continues_episode(slot)) break;
+    slot = (slot + 1) % capacity_;
+  }
+  copy_next_state(slot, out.next_states.row(row));
+  out.last_slots[static_cast<std::size_t>(row)] = slot;
+  out.rewards[static_cast<std::size_t>(row)] = sum;
+  out.discounts[static_cast<std::size_t>(row)] = discount;
 }
 
 std::vector<std::uint8_t> ReplayBuffer::mask(int i) const {
@@ -254,6 +277,9 @@ void ReplayBuffer::save(ByteWriter& out) const {
   });
   out.put_array(std::span<const std::uint8_t>(episode_mask_));
   out.put_bool(episode_mask_drawn_);
+  out.put_array_of<std::uint8_t>(
+      stored, [this](std::size_t i) { return std::uint8_t{episode_starts_[i]}; });
+  out.put_bool(episode_starting_);
 }
 
 void ReplayBuffer::load(ByteReader& in) {
@@ -313,6 +339,18 @@ void ReplayBuffer::load(ByteReader& in) {
       });
   in.get_array_into(std::span<std::uint8_t>(episode_mask_), "replay episode mask");
   episode_mask_drawn_ = in.get_bool("replay episode mask flag");
+  // Format 3 keeps where each episode starts; before it, the ends that the next states show are
+  // all there is (one-step targets never needed more).
+  std::fill(episode_starts_.begin(), episode_starts_.end(), false);
+  if (in.format_version() >= 3) {
+    in.get_array_of<std::uint8_t>(stored, "replay episode starts",
+                                  [this, &in](std::size_t i, std::uint8_t value) {
+                                    if (value > 1)
+                                      in.fail("a replay episode start is neither 0 nor 1");
+                                    episode_starts_[i] = value == 1;
+                                  });
+    episode_starting_ = in.get_bool("replay episode starting flag");
+  }
   for (const auto& flags : {std::span<const std::uint8_t>(terminated_).first(stored),
                             std::span<const std::uint8_t>(episode_mask_)}) {
     if (std::any_of(flags.begin(), flags.end(), [](std::uint8_t bit) { return bit > 1; })) {

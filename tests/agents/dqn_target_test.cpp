@@ -23,9 +23,8 @@ TEST(DdqnTarget, LetsTheOnlineNetworkPickAndTheTargetNetworkValue) {
                                             1, 2, 3, /**/ 4, 5, 6},    // network 1
                                            {2, 2, 3});
   const at::Tensor rewards = tensor_of({1, -1}, {2});
-  const at::Tensor not_terminated = tensor_of({1, 0}, {2});
-  const at::Tensor targets =
-      double_dqn_targets(next_online, next_target, rewards, not_terminated, 0.9);
+  const at::Tensor discounts = tensor_of({0.9F, 0}, {2});
+  const at::Tensor targets = double_dqn_targets(next_online, next_target, rewards, discounts);
   ASSERT_EQ(targets.sizes(), (std::vector<std::int64_t>{2, 2}));
   // Network 0, transition 0: online argmax is action 1, valued 20 by the target network (a plain
   // DQN target would take the target's own maximum, 30): 1 + 0.9 * 20.

@@ -228,7 +228,7 @@ INSTANTIATE_TEST_SUITE_P(
                              },
                              "is corrupt (its checksum does not match its contents)"},
                       Damage{"WrongVersion", [](std::string& bytes) { bytes[8] = 7; },
-                             "has format version 7; this build reads versions 1 to 2"},
+                             "has format version 7; this build reads versions 1 to 3"},
                       Damage{"NotACheckpoint", [](std::string& bytes) { bytes = "{\"run\": 1}"; },
                              "is not an hdrl checkpoint"}),
     testing::NameMember());

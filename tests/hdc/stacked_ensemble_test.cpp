@@ -65,7 +65,8 @@ struct Fixture {
   RowMatrix next_features = random_features(rng, kBatch);
   std::vector<int> actions{0, 1, 1, 0, 1, 0};
   std::vector<float> rewards{1.0F, 0.5F, -1.0F, 0.0F, 2.0F, 1.0F};
-  std::vector<std::uint8_t> terminated{0, 0, 1, 0, 1, 0};
+  // Per sample, as a horizon of one, two or three steps gives them; 0 where it terminated.
+  std::vector<float> discounts{0.99F, 0.9801F, 0.0F, 0.99F, 0.0F, 0.970299F};
   RowMatrix masks;
 
   Fixture() {
@@ -75,10 +76,10 @@ struct Fixture {
     masks(5, 2) = 0.0F;
     // A target that differs from the online model, so that the two cannot be confused.
     ensemble.sync_target();
-    ensemble.td_update(batch(nullptr), 0.1F, 0.9F);
+    ensemble.td_update(batch(nullptr), 0.1F);
   }
   EncodedBatch batch(const RowMatrix* batch_masks) const {
-    return {features, next_features, actions, rewards, terminated, batch_masks};
+    return {features, next_features, actions, rewards, discounts, batch_masks};
   }
 };
 
@@ -115,7 +116,6 @@ TEST(StackedEnsemble, OneSubModelsQValuesMatchTheStackedOnes) {
 TEST(StackedEnsemble, TdUpdateMatchesThePerSamplePerSubModelEquation) {
   Fixture f;
   constexpr double kLearningRate = 0.05;
-  constexpr double kGamma = 0.99;
   const auto online = to_complex(f.ensemble, f.ensemble.weights());
   const auto target = to_complex(f.ensemble, f.ensemble.target_weights());
   auto expected = online;
@@ -126,14 +126,13 @@ TEST(StackedEnsemble, TdUpdateMatchesThePerSamplePerSubModelEquation) {
       double best_next = -1e300;
       for (int a = 0; a < kActions; ++a)
         best_next = std::max(best_next, reference_q(s_next, target[i][a]));
-      const double q_target = f.rewards[b] + (f.terminated[b] ? 0.0 : kGamma * best_next);
+      const double q_target = f.rewards[b] + f.discounts[b] * best_next;
       const double q_hat = reference_q(s, online[i][f.actions[b]]);
       const double step = kLearningRate * f.masks(b, i) * (q_target - q_hat);
       for (int d = 0; d < kDim; ++d) expected[i][f.actions[b]][d] += step * s[d];  // Eq. 4
     }
   }
-  f.ensemble.td_update(f.batch(&f.masks), static_cast<float>(kLearningRate),
-                       static_cast<float>(kGamma));
+  f.ensemble.td_update(f.batch(&f.masks), static_cast<float>(kLearningRate));
   const auto updated = to_complex(f.ensemble, f.ensemble.weights());
   for (int i = 0; i < kMembers; ++i) {
     for (int a = 0; a < kActions; ++a) {
@@ -150,7 +149,7 @@ TEST(StackedEnsemble, LeavesASubModelUntouchedWhereItsMaskIsZero) {
   RowMatrix masks = RowMatrix::Ones(kBatch, kMembers);
   masks.col(1).setZero();
   const RowMatrix before = f.ensemble.weights();
-  f.ensemble.td_update(f.batch(&masks), 0.05F, 0.99F);
+  f.ensemble.td_update(f.batch(&masks), 0.05F);
   const RowMatrix& after = f.ensemble.weights();
   for (int a = 0; a < kActions; ++a) {
     EXPECT_EQ(after.row(f.ensemble.row(1, a)), before.row(f.ensemble.row(1, a)));
@@ -163,9 +162,9 @@ TEST(StackedEnsemble, UpdatingEachSubModelOnItsOwnEqualsTheStackedUpdate) {
   Fixture stacked;
   Fixture separate;
   ASSERT_EQ(stacked.ensemble.weights(), separate.ensemble.weights());
-  stacked.ensemble.td_update(stacked.batch(&stacked.masks), 0.05F, 0.99F);
+  stacked.ensemble.td_update(stacked.batch(&stacked.masks), 0.05F);
   for (int i = 0; i < kMembers; ++i) {
-    separate.ensemble.td_update_member(i, separate.batch(&separate.masks), 0.05F, 0.99F);
+    separate.ensemble.td_update_member(i, separate.batch(&separate.masks), 0.05F);
   }
   EXPECT_NE(separate.ensemble.weights(), Fixture().ensemble.weights());
   EXPECT_TRUE(separate.ensemble.weights().isApprox(stacked.ensemble.weights(), 1e-6F));
@@ -175,7 +174,7 @@ TEST(StackedEnsemble, UpdatingOneSubModelLeavesTheOthersAndTheTargetAlone) {
   Fixture f;
   const RowMatrix before = f.ensemble.weights();
   const RowMatrix target = f.ensemble.target_weights();
-  f.ensemble.td_update_member(1, f.batch(nullptr), 0.05F, 0.99F);
+  f.ensemble.td_update_member(1, f.batch(nullptr), 0.05F);
   EXPECT_EQ(f.ensemble.target_weights(), target);
   for (int a = 0; a < kActions; ++a) {
     EXPECT_EQ(f.ensemble.weights().row(f.ensemble.row(0, a)), before.row(f.ensemble.row(0, a)));
@@ -189,13 +188,13 @@ TEST(StackedEnsemble, DoesNotBootstrapFromATerminalNextState) {
   Fixture f;
   const std::vector<int> action{1};
   const std::vector<float> reward{3.0F};
-  const std::vector<std::uint8_t> terminal{1};
+  const std::vector<float> terminal{0.0F};
   const RowMatrix s = f.features.topRows(1);
   const RowMatrix s_next = f.next_features.topRows(1);
   RowMatrix q;
   f.ensemble.q_values(s, q);
   const RowMatrix before = f.ensemble.weights();
-  f.ensemble.td_update({s, s_next, action, reward, terminal, nullptr}, 0.1F, 0.99F);
+  f.ensemble.td_update({s, s_next, action, reward, terminal, nullptr}, 0.1F);
   for (int i = 0; i < kMembers; ++i) {
     const auto taken = f.ensemble.row(i, 1);
     const float step = 0.1F * (3.0F - q(0, taken));
@@ -209,7 +208,7 @@ TEST(StackedEnsemble, TrainsTheModelButNeverThePrior) {
   Fixture f;
   const RowMatrix prior = f.ensemble.prior();
   const RowMatrix model = f.ensemble.model();
-  f.ensemble.td_update(f.batch(nullptr), 0.05F, 0.99F);
+  f.ensemble.td_update(f.batch(nullptr), 0.05F);
   EXPECT_EQ(f.ensemble.prior(), prior);
   EXPECT_NE(f.ensemble.model(), model);
   EXPECT_GT(prior.norm(), 0.0F);

@@ -16,22 +16,35 @@ using ::testing::ThrowsMessage;
 // Features of state `i` of width 3, told apart from every other state's.
 Eigen::RowVectorXf features(float i) { return Eigen::RowVector3f(i, i + 0.25F, -i); }
 
-TEST(FeatureStore, GathersTheStatesFeaturesThenTheNextStatesFeatures) {
+TEST(FeatureStore, GathersTheStatesFeaturesThenTheNextStatesFeaturesOfTheNextSlots) {
   FeatureStore store(4, 3);
   for (int slot = 0; slot < 3; ++slot) {
     store.put(slot, features(static_cast<float>(slot)), features(10.0F + static_cast<float>(slot)));
   }
   const std::vector<int> slots{2, 0, 2};
+  const std::vector<int> next_slots{2, 1, 0};
   RowMatrix out;
-  store.gather(slots, out);
+  store.gather(slots, next_slots, out);
   ASSERT_EQ(out.rows(), 6);
   ASSERT_EQ(out.cols(), 3);
   for (std::size_t b = 0; b < slots.size(); ++b) {
-    const auto slot = static_cast<float>(slots[b]);
-    EXPECT_EQ(out.row(static_cast<Eigen::Index>(b)), features(slot)) << "row " << b;
-    EXPECT_EQ(out.row(static_cast<Eigen::Index>(b + slots.size())), features(10.0F + slot))
+    EXPECT_EQ(out.row(static_cast<Eigen::Index>(b)), features(static_cast<float>(slots[b])))
+        << "row " << b;
+    EXPECT_EQ(out.row(static_cast<Eigen::Index>(b + slots.size())),
+              features(10.0F + static_cast<float>(next_slots[b])))
         << "row " << b + slots.size();
   }
+}
+
+TEST(FeatureStore, RejectsNextSlotsThatAreNotOnePerSlot) {
+  FeatureStore store(4, 3);
+  store.put(0, features(0.0F), features(0.0F));
+  RowMatrix out;
+  EXPECT_THAT(
+      [&] {
+        store.gather(std::vector<int>{0, 0}, std::vector<int>{0}, out);
+      },
+      ThrowsMessage<Error>(HasSubstr("gathers 2 states but 1 next states")));
 }
 
 TEST(FeatureStore, PuttingAFilledSlotAgainReplacesIt) {
@@ -40,7 +53,7 @@ TEST(FeatureStore, PuttingAFilledSlotAgainReplacesIt) {
   store.put(1, features(3.0F), features(4.0F));
   store.put(0, features(5.0F), features(6.0F));  // the buffer wrapped around
   RowMatrix out;
-  store.gather(std::vector<int>{0, 1}, out);
+  store.gather(std::vector<int>{0, 1}, std::vector<int>{0, 1}, out);
   EXPECT_EQ(out.row(0), features(5.0F));
   EXPECT_EQ(out.row(1), features(3.0F));
   EXPECT_EQ(out.row(2), features(6.0F));
@@ -81,7 +94,12 @@ TEST(FeatureStore, RejectsGatheringASlotNotYetFilled) {
   RowMatrix out;
   EXPECT_THAT(
       [&] {
-        store.gather(std::vector<int>{0, 1}, out);
+        store.gather(std::vector<int>{0, 1}, std::vector<int>{0, 0}, out);
+      },
+      ThrowsMessage<Error>(HasSubstr("holds 1 slots, asked for slot 1")));
+  EXPECT_THAT(
+      [&] {
+        store.gather(std::vector<int>{0, 0}, std::vector<int>{0, 1}, out);
       },
       ThrowsMessage<Error>(HasSubstr("holds 1 slots, asked for slot 1")));
 }

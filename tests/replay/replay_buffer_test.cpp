@@ -53,10 +53,11 @@ ReplayBuffer filled(int capacity, int added, int members = 1, double mask_prob =
   return buffer;
 }
 
-Minibatch sample_of(const ReplayBuffer& buffer, int batch_size, std::uint64_t seed) {
+Minibatch sample_of(const ReplayBuffer& buffer, int batch_size, std::uint64_t seed,
+                    ReturnHorizon horizon = {}) {
   Pcg64 rng(seed);
   Minibatch batch;
-  buffer.sample(batch_size, rng, batch);
+  buffer.sample(batch_size, horizon, rng, batch);
   return batch;
 }
 
@@ -106,7 +107,8 @@ TEST(ReplayBuffer, SamplesReturnTheTransitionStoredInTheirSlot) {
     EXPECT_EQ(batch.next_states(b, 1), stored.next_state[1]);
     EXPECT_EQ(batch.actions[row], stored.action);
     EXPECT_EQ(batch.rewards[row], static_cast<float>(stored.reward));
-    EXPECT_EQ(batch.terminated[row], stored.terminated ? 1 : 0);
+    EXPECT_EQ(batch.discounts[row], stored.terminated ? 0.0F : ReturnHorizon{}.gamma);
+    EXPECT_EQ(batch.last_slots[row], slot);
     for (int member = 0; member < 3; ++member) {
       EXPECT_EQ(batch.masks(b, member), buffer.mask(slot)[static_cast<std::size_t>(member)]);
     }
@@ -359,11 +361,70 @@ TEST_F(EpisodesInAReplayBuffer, TellsANextStateOfMinusZeroFromAFollowingStateOfZ
   expect_as_added(buffer_, added_);
 }
 
+// Two episodes on a line, state i = {i, 0} and s' = {i + 1, 0}, reward i + 1: the first of four
+// steps ends terminated, the second, of three, is the newest and starts in the state where the
+// first ended (so only start_episode() tells them apart). Horizons of three steps at gamma 1/2.
+class ReturnsOverSeveralSteps : public ::testing::Test {
+ protected:
+  ReturnsOverSeveralSteps() {
+    Pcg64 mask_rng(0);
+    for (int i = 0; i < 7; ++i) {
+      if (i == 0 || i == 4) buffer_.start_episode();
+      const std::vector<float> state{static_cast<float>(i), 0.0F};
+      const std::vector<float> next_state{static_cast<float>(i + 1), 0.0F};
+      buffer_.add(state, i % 2, i + 1.0, next_state, /*terminated=*/i == 3, mask_rng);
+    }
+  }
+
+  struct Expected {
+    float reward, discount;
+    int last_slot;
+  };
+  // Every slot sampled, each row checked against what its slot's horizon holds.
+  void expect_returns(ReplayBuffer& buffer, const std::vector<Expected>& by_slot) const {
+    const Minibatch batch = sample_of(buffer, 200, 5, {.steps = 3, .gamma = 0.5F});
+    std::set<int> seen;
+    for (std::size_t b = 0; b < batch.slots.size(); ++b) {
+      const int slot = batch.slots[b];
+      const Expected& expected = by_slot[static_cast<std::size_t>(slot)];
+      seen.insert(slot);
+      EXPECT_EQ(batch.rewards[b], expected.reward) << "slot " << slot;
+      EXPECT_EQ(batch.discounts[b], expected.discount) << "slot " << slot;
+      EXPECT_EQ(batch.last_slots[b], expected.last_slot) << "slot " << slot;
+      const auto row = static_cast<Eigen::Index>(b);
+      EXPECT_EQ(batch.states(row, 0), static_cast<float>(slot));
+      EXPECT_EQ(batch.next_states(row, 0), static_cast<float>(expected.last_slot + 1));
+    }
+    EXPECT_EQ(seen.size(), by_slot.size());
+  }
+
+  ReplayBuffer buffer_{8, kObservationSize, 1, 1.0};
+  // slot: r_t + r_t+1 / 2 + r_t+2 / 4 over the steps that the episode has left, gamma^steps
+  // (0 once terminated), and the slot whose s' the target bootstraps from.
+  const std::vector<Expected> expected_{{2.75F, 0.125F, 2}, {4.5F, 0.0F, 3},    {5.0F, 0.0F, 3},
+                                        {4.0F, 0.0F, 3},    {9.75F, 0.125F, 6}, {9.5F, 0.25F, 6},
+                                        {7.0F, 0.5F, 6}};
+};
+
+TEST_F(ReturnsOverSeveralSteps, StopAtATerminalStateAnEpisodesStartAndTheNewestTransition) {
+  expect_returns(buffer_, expected_);
+}
+
+TEST_F(ReturnsOverSeveralSteps, KeepWhereEachEpisodeStartsThroughASaveAndLoad) {
+  ByteWriter out;
+  buffer_.save(out);
+  ReplayBuffer loaded(8, kObservationSize, 1, 1.0);
+  ByteReader in(out.bytes(), "test");
+  loaded.load(in);
+  in.expect_end();
+  expect_returns(loaded, expected_);
+}
+
 TEST(ReplayBuffer, RejectsSamplingWhenEmpty) {
   const ReplayBuffer buffer(4, kObservationSize, 1, 1.0);
   Pcg64 rng(0);
   Minibatch batch;
-  EXPECT_THAT([&] { buffer.sample(2, rng, batch); },
+  EXPECT_THAT([&] { buffer.sample(2, {}, rng, batch); },
               ThrowsMessage<Error>(HasSubstr("empty replay buffer")));
 }
 
@@ -405,7 +466,7 @@ TEST(ReplayBuffer, LoadsFormatVersionOneWhichWroteEveryObservationWhole) {
   EXPECT_EQ(read.next_states, expected.next_states);
   EXPECT_EQ(read.actions, expected.actions);
   EXPECT_EQ(read.rewards, expected.rewards);
-  EXPECT_EQ(read.terminated, expected.terminated);
+  EXPECT_EQ(read.discounts, expected.discounts);
 }
 
 // DeepSea-50's observations: a one-hot of 2500 cells, an episode of 50 steps.

@@ -40,6 +40,7 @@ Config small_config(const std::string& algorithm) {
   config.hidden_sizes = {16, 16};
   config.batch_size = 8;
   config.mask_prob = 0.5;  // masks and their generator are part of what is saved
+  config.n_step = 3;       // and where the replay's episodes start
   return config;
 }
 

@@ -56,7 +56,9 @@ class OffPolicyAgent : public Agent {
   int action_count() const { return action_count_; }
   // batch_size transitions drawn from the replay buffer.
   void sample_minibatch(Minibatch& minibatch) {
-    replay_.sample(common_.batch_size, replay_rng_, minibatch);
+    replay_.sample(common_.batch_size,
+                   {.steps = common_.n_step, .gamma = static_cast<float>(common_.gamma)},
+                   replay_rng_, minibatch);
   }
 
  private:

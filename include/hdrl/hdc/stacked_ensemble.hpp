@@ -23,8 +23,8 @@ struct EncodedBatch {
   Eigen::Ref<const RowMatrix> features;       // B x 2D, states s
   Eigen::Ref<const RowMatrix> next_features;  // B x 2D, next states s'
   std::span<const int> actions;               // B
-  std::span<const float> rewards;             // B
-  std::span<const std::uint8_t> terminated;   // B: 1 where s' is terminal (no bootstrap)
+  std::span<const float> rewards;             // B: the return over each sample's horizon
+  std::span<const float> discounts;           // B: the bootstrap's discount, 0 where terminal
   const RowMatrix* masks = nullptr;           // B x k bootstrap masks in {0, 1}; nullptr = all ones
 };
 
@@ -51,13 +51,13 @@ class StackedEnsemble {
 
   // Eq. 4 for all sub-models at once, each against its own delayed copy:
   // M_{i,a_b} += eta * mask_{b,i} * (q_{b,i} - qhat_{b,i}) * S_b, summed over the minibatch,
-  // with q = r (terminal) or r + gamma * max_a' Qbar_i(S'_b, a'). All estimates use the model as
-  // it stood before the update.
-  void td_update(const EncodedBatch& batch, float learning_rate, float gamma);
+  // with q = r_b + discount_b * max_a' Qbar_i(S'_b, a') (q = r_b where discount_b is 0). All
+  // estimates use the model as it stood before the update.
+  void td_update(const EncodedBatch& batch, float learning_rate);
   // The same update for sub-model `member` alone, in products of its own m rows: what k separate
   // models would do (the stacking ablation of docs/method.md §5). Updating every member this way,
   // one after another, equals td_update() up to float rounding.
-  void td_update_member(int member, const EncodedBatch& batch, float learning_rate, float gamma);
+  void td_update_member(int member, const EncodedBatch& batch, float learning_rate);
 
   // The minibatch's Q-values from bfloat16 operands from now on (config key bf16_products);
   // throws hdrl::Error where this CPU or kernel path has no such product.
@@ -85,7 +85,7 @@ class StackedEnsemble {
   // Eq. 4 for the `count` sub-models from `first_member` on whose rows weights and target hold:
   // count = k (the stacked update) or 1 (one sub-model's).
   void update_rows(RowsView weights, ConstRowsView target, Eigen::Index first_member,
-                   Eigen::Index count, const EncodedBatch& batch, float learning_rate, float gamma);
+                   Eigen::Index count, const EncodedBatch& batch, float learning_rate);
 
   int members_;
   int actions_;

@@ -22,8 +22,9 @@ class FeatureStore {
   // Slots are filled in the buffer's order: slot must be at most the number filled so far.
   void put(int slot, const Eigen::Ref<const Eigen::RowVectorXf>& features,
            const Eigen::Ref<const Eigen::RowVectorXf>& next_features);
-  // out: resized to 2B x width, the s features of the B slots, then their s' features.
-  void gather(std::span<const int> slots, RowMatrix& out) const;
+  // out: resized to 2B x width, the s features of the B slots, then the s' features of the B
+  // next_slots (a target over several steps bootstraps from a later transition's s').
+  void gather(std::span<const int> slots, std::span<const int> next_slots, RowMatrix& out) const;
 
   // The filled slots; load() requires this store's capacity and width.
   void save(ByteWriter& out) const;

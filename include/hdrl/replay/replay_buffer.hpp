@@ -22,14 +22,25 @@
 
 namespace hdrl {
 
+// How sample() forms a sample's TD target from the transitions stored after it: the rewards of
+// up to `steps` transitions of the same episode, discounted by gamma, then a bootstrap from the
+// state they reach. One step is the one-step target of Eq. 4.
+struct ReturnHorizon {
+  int steps = 1;
+  float gamma = 0.99F;
+};
+
+// Sample b starts at slot slots[b] with states.row(b) and actions[b]; its target is
+// rewards[b] + discounts[b] * max_a Q(next_states.row(b), a).
 struct Minibatch {
   RowMatrix states;       // B x n
-  RowMatrix next_states;  // B x n
+  RowMatrix next_states;  // B x n: the state the sample's horizon reaches
   std::vector<int> actions;
-  std::vector<float> rewards;
-  std::vector<std::uint8_t> terminated;
-  RowMatrix masks;         // B x k in {0, 1}
-  std::vector<int> slots;  // B: where each sample is stored, as add() returned it
+  std::vector<float> rewards;    // B: r_t + gamma r_{t+1} + ... over the horizon
+  std::vector<float> discounts;  // B: gamma^(steps taken), 0 where the episode terminated
+  RowMatrix masks;               // B x k in {0, 1}, the first transition's
+  std::vector<int> slots;        // B: where each sample is stored, as add() returned it
+  std::vector<int> last_slots;   // B: the slot whose s' is next_states.row(b)
 };
 
 class ReplayBuffer {
@@ -45,11 +56,17 @@ class ReplayBuffer {
   // mask_rng is used only when mask_prob < 1 (per episode: at the episode's first add()).
   int add(std::span<const float> state, int action, double reward,
           std::span<const float> next_state, bool terminated, Pcg64& mask_rng);
-  // The next add() starts a new episode: with MaskDraw::per_episode it draws a new mask.
-  void start_episode() { episode_mask_drawn_ = false; }
+  // The next add() starts a new episode: with MaskDraw::per_episode it draws a new mask, and no
+  // sample's horizon reaches across to it.
+  void start_episode() {
+    episode_mask_drawn_ = false;
+    episode_starting_ = true;
+  }
   // Uniform with replacement, the samples grouped by action (a minibatch is a multiset, and
-  // grouped samples let the update run one matrix product per action).
-  void sample(int batch_size, Pcg64& rng, Minibatch& out) const;
+  // grouped samples let the update run one matrix product per action). A sample's horizon ends
+  // early where its episode ends (terminated, or its next transition starts an episode) or at
+  // the newest transition.
+  void sample(int batch_size, ReturnHorizon horizon, Pcg64& rng, Minibatch& out) const;
 
   int size() const { return size_; }
   int capacity() const { return capacity_; }
@@ -80,6 +97,10 @@ class ReplayBuffer {
     mask_bits_[mask_bit_index(slot, member)] = value;
   }
   int newest_slot() const { return (next_ - 1 + capacity_) % capacity_; }
+  // Whether the transition after `slot`, in storage order, is the next step of its episode.
+  bool continues_episode(int slot) const;
+  // Fills sample `row` of `out` with the transitions from `slot` on, over `horizon`.
+  void gather_return(int slot, ReturnHorizon horizon, int row, Minibatch& out) const;
   // The newest transition's s', kept aside until the next add() shows whether it is that
   // transition's s; if not, it goes to next_states_apart_.
   void settle_newest_next_state(std::span<const float> next_transitions_state);
@@ -113,6 +134,10 @@ class ReplayBuffer {
   std::vector<std::uint16_t> actions_;
   std::vector<float> rewards_;
   std::vector<std::uint8_t> terminated_;
+  // Slot holds its episode's first transition, as start_episode() marks it. A buffer filled
+  // without start_episode() sees its episodes' ends from their s' alone (next_state_apart_).
+  std::vector<bool> episode_starts_;
+  bool episode_starting_ = true;
   std::vector<bool> mask_bits_;             // capacity x k, slot-major
   std::vector<std::uint8_t> episode_mask_;  // k, MaskDraw::per_episode's current mask
   bool episode_mask_drawn_ = false;

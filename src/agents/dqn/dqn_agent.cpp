@@ -232,11 +232,10 @@ at::Tensor one_hot_layer(const at::Tensor& weights, const at::Tensor& biases,
 }
 
 at::Tensor double_dqn_targets(const at::Tensor& next_online_q, const at::Tensor& next_target_q,
-                              const at::Tensor& rewards, const at::Tensor& not_terminated,
-                              double gamma) {
+                              const at::Tensor& rewards, const at::Tensor& discounts) {
   const at::Tensor best_action = next_online_q.argmax(2, /*keepdim=*/true);
   const at::Tensor next_value = next_target_q.gather(2, best_action).squeeze(2);
-  return rewards + gamma * not_terminated * next_value;
+  return rewards + discounts * next_value;
 }
 
 void clip_gradient_norm_of_each_network(const std::vector<at::Tensor>& parameters,
@@ -324,9 +323,7 @@ void DqnAgent::learn() {
       one_hot ? LayerInput{nets.one_hot_next_states}
               : LayerInput{view_of(minibatch_.next_states.data(), {batch, observation_size()})};
   const torch::Tensor rewards = view_of(minibatch_.rewards.data(), {batch});
-  const torch::Tensor not_terminated =
-      1.0F -
-      torch::from_blob(minibatch_.terminated.data(), {batch}, torch::kUInt8).to(torch::kFloat);
+  const torch::Tensor discounts = view_of(minibatch_.discounts.data(), {batch});
   std::copy(minibatch_.actions.begin(), minibatch_.actions.end(),
             nets.actions.data_ptr<std::int64_t>());
   const torch::Tensor taken_action = nets.actions.view({1, batch, 1}).expand({members, batch, 1});
@@ -342,7 +339,7 @@ void DqnAgent::learn() {
       next_online.add_(next_prior);
       next_target.add_(next_prior);
     }
-    targets = double_dqn_targets(next_online, next_target, rewards, not_terminated, config.gamma);
+    targets = double_dqn_targets(next_online, next_target, rewards, discounts);
     // Q = f + beta * p with p fixed: the loss on f(s, a) + beta * p(s, a) - y is the loss on
     // f(s, a) - (y - beta * p(s, a)), so the prior moves to the target side, off the graph.
     if (nets.prior) {
