@@ -58,6 +58,24 @@ const TaskDefault kAcrobotPriorUnit{
     kEnsembles};
 const TaskDefault kAcrobotPrior{"prior_scale=5", "table2's prior, the paper's sigma per element",
                                 kEnsembles};
+// Acrobot-sparse's BQHD swings up sooner with half the bandwidth, a smaller step and targets over
+// three steps, chosen together by one tuning round; QHD and TQHD keep the rows they ran with.
+const TaskDefault kAcrobotSparseScale{kAcrobotScale.assignment, kAcrobotScale.why, kQhdAndTqhd};
+const TaskDefault kAcrobotSparseBqhdScale{
+    "obs_scale=0.5,0.5,0.5,0.5,0.15,0.075",
+    "with the step and n_step below, BQHD averaged 97 over episodes 81-100 of Acrobot-sparse on "
+    "the tuning seeds and 97 held out, against 72 and 87 with QHD's and TQHD's 1,1,1,1,0.3,0.15, "
+    "a step of 0.05 and one-step targets (docs/REPRODUCTION.md, tuning log)",
+    kBqhd};
+const TaskDefault kAcrobotSparseBqhdStep{
+    "learning_rate=0.035", "chosen with the bandwidth above (docs/REPRODUCTION.md, tuning log)",
+    kBqhd};
+const TaskDefault kAcrobotSparseBqhdNStep{
+    "n_step=3",
+    "the goal's value travels back three steps per update: the 20-episode average reached 90 by a "
+    "median episode of 25 on the tuning seeds and 22 held out, 42 with one-step targets at the "
+    "same bandwidth and step (docs/REPRODUCTION.md, tuning log)",
+    kBqhd};
 
 // Chain's thermometer observation: at unit scale neighbouring states are only exp(-1/2) alike,
 // so nothing learnt or assumed in one state carries to the next. One scale for every length.
@@ -155,7 +173,9 @@ const std::map<std::string_view, std::vector<TaskDefault>>& table() {
       {"CartPole-long",
        {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior, kCartPoleLongDiscount}},
       {"Acrobot-v1", {kAcrobotScale}},
-      {"Acrobot-sparse", {kAcrobotScale, kAcrobotPriorUnit, kAcrobotPrior}},
+      {"Acrobot-sparse",
+       {kAcrobotSparseScale, kAcrobotSparseBqhdScale, kAcrobotPriorUnit, kAcrobotPrior,
+        kAcrobotSparseBqhdStep, kAcrobotSparseBqhdNStep}},
       {"Chain-N",
        {kChainScale, kChainBqhdScale, kChainStep, kChainWarmUp, kChainBqhdWarmUp,
         kChainBqhdWarmUpUnit, kChainBqhdDiscount, kChainPrior}},

@@ -42,6 +42,21 @@ TEST(TaskDefaults, KeepAcrobotSparsesPriorSmall) {
   EXPECT_EQ(config.prior_scale, 5.0);
 }
 
+TEST(TaskDefaults, GiveAcrobotSparsesBqhdHalfTheBandwidthAndTargetsOverThreeSteps) {
+  Config bqhd = preset_for("bqhd");
+  apply_task_defaults(bqhd, "Acrobot-sparse", "bqhd");
+  EXPECT_EQ(bqhd.obs_scale, (std::vector<double>{0.5, 0.5, 0.5, 0.5, 0.15, 0.075}));
+  EXPECT_EQ(bqhd.learning_rate, 0.035);
+  EXPECT_EQ(bqhd.n_step, 3);
+  for (const char* algorithm : {"qhd", "tqhd"}) {
+    Config config = preset_for(algorithm);
+    apply_task_defaults(config, "Acrobot-sparse", algorithm);
+    EXPECT_EQ(config.obs_scale, (std::vector<double>{1, 1, 1, 1, 0.3, 0.15})) << algorithm;
+    EXPECT_EQ(config.learning_rate, preset_for(algorithm).learning_rate) << algorithm;
+    EXPECT_EQ(config.n_step, 1) << algorithm;
+  }
+}
+
 TEST(TaskDefaults, HoldForEveryLengthOfTheChain) {
   for (const char* env : {"Chain-10", "Chain-37", "Chain-100"}) {
     Config config = preset_for("bqhd");
