@@ -167,6 +167,15 @@ const TaskDefault kTouchdownPrior{
     "23 with 1 at raw scale (docs/REPRODUCTION.md, tuning log)",
     kBqhd};
 
+// The touchdown's +100 comes a hundred-odd steps after the choices that earn it.
+const TaskDefault kTouchdownNStep{
+    "n_step=20",
+    "targets over 20 steps carry the touchdown back 20 steps per update: BQHD's mean over "
+    "episodes 301-400 was 51 on the tuning seeds and 37 held out, against 33 and 19 with one-step "
+    "targets; 3, 6, 10, 15 and 30 steps gave 36, 30, 49, 34 and 34 (docs/REPRODUCTION.md, tuning "
+    "log)",
+    kBqhd};
+
 const std::map<std::string_view, std::vector<TaskDefault>>& table() {
   static const std::map<std::string_view, std::vector<TaskDefault>> defaults{
       {"CartPole-v1", {kCartPoleScale, kCartPolePriorUnit, kCartPolePrior}},
@@ -180,7 +189,7 @@ const std::map<std::string_view, std::vector<TaskDefault>>& table() {
        {kChainScale, kChainBqhdScale, kChainStep, kChainWarmUp, kChainBqhdWarmUp,
         kChainBqhdWarmUpUnit, kChainBqhdDiscount, kChainPrior}},
       {"DeepSea-N", {kDeepSeaScale, kDeepSeaStep, kDeepSeaPrior, kDeepSeaEnsembleSize}},
-      {"LunarLander-touchdown", {kTouchdownScale, kTouchdownPrior}},
+      {"LunarLander-touchdown", {kTouchdownScale, kTouchdownPrior, kTouchdownNStep}},
   };
   return defaults;
 }

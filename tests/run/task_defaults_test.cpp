@@ -57,6 +57,16 @@ TEST(TaskDefaults, GiveAcrobotSparsesBqhdHalfTheBandwidthAndTargetsOverThreeStep
   }
 }
 
+TEST(TaskDefaults, GiveLunarLanderTouchdownsBqhdTargetsOverTwentySteps) {
+  Config bqhd = preset_for("bqhd");
+  apply_task_defaults(bqhd, "LunarLander-touchdown", "bqhd");
+  EXPECT_EQ(bqhd.n_step, 20);
+  EXPECT_EQ(bqhd.obs_scale, (std::vector<double>{2}));
+  Config bdqn = preset_for("bdqn");
+  apply_task_defaults(bdqn, "LunarLander-touchdown", "bdqn");
+  EXPECT_EQ(bdqn.n_step, 1);
+}
+
 TEST(TaskDefaults, HoldForEveryLengthOfTheChain) {
   for (const char* env : {"Chain-10", "Chain-37", "Chain-100"}) {
     Config config = preset_for("bqhd");
