@@ -3,8 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
+#include "../support/error_of.hpp"
 #include "hdrl/error.hpp"
 
 namespace hdrl {
@@ -36,15 +38,16 @@ TEST(FeatureStore, GathersTheStatesFeaturesThenTheNextStatesFeaturesOfTheNextSlo
   }
 }
 
-TEST(FeatureStore, RejectsNextSlotsThatAreNotOnePerSlot) {
+// What gathering from a store of four slots, slot 0 filled, throws.
+std::string gather_error(const std::vector<int>& slots, const std::vector<int>& next_slots) {
   FeatureStore store(4, 3);
   store.put(0, features(0.0F), features(0.0F));
   RowMatrix out;
-  EXPECT_THAT(
-      [&] {
-        store.gather(std::vector<int>{0, 0}, std::vector<int>{0}, out);
-      },
-      ThrowsMessage<Error>(HasSubstr("gathers 2 states but 1 next states")));
+  return testing::error_of([&] { store.gather(slots, next_slots, out); });
+}
+
+TEST(FeatureStore, RejectsNextSlotsThatAreNotOnePerSlot) {
+  EXPECT_THAT(gather_error({0, 0}, {0}), HasSubstr("gathers 2 states but 1 next states"));
 }
 
 TEST(FeatureStore, PuttingAFilledSlotAgainReplacesIt) {
@@ -89,19 +92,8 @@ TEST(FeatureStore, RejectsFeaturesOfAnotherWidth) {
 }
 
 TEST(FeatureStore, RejectsGatheringASlotNotYetFilled) {
-  FeatureStore store(4, 3);
-  store.put(0, features(0.0F), features(0.0F));
-  RowMatrix out;
-  EXPECT_THAT(
-      [&] {
-        store.gather(std::vector<int>{0, 1}, std::vector<int>{0, 0}, out);
-      },
-      ThrowsMessage<Error>(HasSubstr("holds 1 slots, asked for slot 1")));
-  EXPECT_THAT(
-      [&] {
-        store.gather(std::vector<int>{0, 0}, std::vector<int>{0, 1}, out);
-      },
-      ThrowsMessage<Error>(HasSubstr("holds 1 slots, asked for slot 1")));
+  EXPECT_THAT(gather_error({0, 1}, {0, 0}), HasSubstr("holds 1 slots, asked for slot 1"));
+  EXPECT_THAT(gather_error({0, 0}, {0, 1}), HasSubstr("holds 1 slots, asked for slot 1"));
 }
 
 }  // namespace
