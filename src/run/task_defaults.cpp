@@ -120,6 +120,14 @@ const TaskDefault kChainBqhdDiscount{
     "BDQN's mean; with 0.99 Chain-100 took 122 episodes against BDQN's 108.5 "
     "(docs/REPRODUCTION.md, tuning log)",
     kBqhd};
+// The +10 at the chain's end reaches its start only through N backups; a target over n steps
+// carries it n states per update.
+const TaskDefault kChainBqhdNStep{
+    "n_step=20",
+    "every tuning seed at every length solved by episode 59-65 on average (Chain-100: 64.4 against "
+    "106.4 with one-step targets and BDQN's 108.5); held out 48 of 50 runs, against 47 "
+    "(docs/REPRODUCTION.md, tuning log)",
+    kBqhd};
 const TaskDefault kChainPrior{
     "prior_scale=0.5",
     "a spread of 0.5 in Q units solved 5 of 5 tuning seeds at N = 10, 20, 50 and 100, by episode "
@@ -187,7 +195,7 @@ const std::map<std::string_view, std::vector<TaskDefault>>& table() {
         kAcrobotSparseBqhdStep, kAcrobotSparseBqhdNStep}},
       {"Chain-N",
        {kChainScale, kChainBqhdScale, kChainStep, kChainWarmUp, kChainBqhdWarmUp,
-        kChainBqhdWarmUpUnit, kChainBqhdDiscount, kChainPrior}},
+        kChainBqhdWarmUpUnit, kChainBqhdDiscount, kChainBqhdNStep, kChainPrior}},
       {"DeepSea-N", {kDeepSeaScale, kDeepSeaStep, kDeepSeaPrior, kDeepSeaEnsembleSize}},
       {"LunarLander-touchdown", {kTouchdownScale, kTouchdownPrior, kTouchdownNStep}},
   };

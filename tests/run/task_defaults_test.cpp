@@ -75,6 +75,7 @@ TEST(TaskDefaults, HoldForEveryLengthOfTheChain) {
     EXPECT_EQ(config.learning_starts, 20) << env;
     EXPECT_EQ(config.learning_starts_unit, CountUnit::episodes) << env;
     EXPECT_EQ(config.gamma, 0.999) << env;
+    EXPECT_EQ(config.n_step, 20) << env;
     EXPECT_EQ(config.prior_scale, 0.5) << env;
   }
   for (const char* algorithm : {"qhd", "tqhd"}) {
