@@ -89,6 +89,17 @@ TEST(HdcAgentSwitches, PreEncodingLearnsWhatReEncodingLearns) {
   expect_same_learning(default_run(), run([](Config& c) { c.pre_encode = true; }));
 }
 
+// With a target over several steps the bootstrap's features are a later transition's s'.
+TEST(HdcAgentSwitches, PreEncodingLearnsWhatReEncodingLearnsWithTargetsOverSeveralSteps) {
+  const auto three_steps = [](Config& c) { c.n_step = 3; };
+  const RunResult re_encoded = run(three_steps);
+  EXPECT_NE(re_encoded.weights, default_run().weights);
+  expect_same_learning(re_encoded, run([&](Config& c) {
+                         three_steps(c);
+                         c.pre_encode = true;
+                       }));
+}
+
 TEST(HdcAgentSwitches, EncodingOneStateAtATimeLearnsWhatBatchedEncodingLearns) {
   expect_same_learning(default_run(), run([](Config& c) { c.batch_encode = false; }));
 }
