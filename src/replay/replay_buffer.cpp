@@ -217,11 +217,15 @@ bool ReplayBuffer::continues_episode(int slot) const {
 void ReplayBuffer::gather_return(int slot, ReturnHorizon horizon, int row, Minibatch& out) const {
   float sum = 0.0F;
   float discount = 1.0F;
-  for (int step = 0;; ++step) {
+  for (int step = 1;; ++step) {
     const auto at = static_cast<std::size_t>(slot);
     sum += discount * rewards_[at];
-    discount = terminated_[at] != 0 ? 0.0F : discount * horizon.gamma;
-    if (terminated_[at] != 0 || step + 1 == horizon.steps || !continues_episode(slot)) break;
+    if (terminated_[at] != 0) {
+      discount = 0.0F;  // nothing to bootstrap from
+      break;
+    }
+    discount *= horizon.gamma;
+    if (step == horizon.steps || !continues_episode(slot)) break;
     slot = (slot + 1) % capacity_;
   }
   copy_next_state(slot, out.next_states.row(row));
