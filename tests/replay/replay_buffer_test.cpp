@@ -53,8 +53,11 @@ ReplayBuffer filled(int capacity, int added, int members = 1, double mask_prob =
   return buffer;
 }
 
+// Eq. 4's one-step target, at a discount that no reward or state of these tests equals.
+constexpr ReturnHorizon kOneStep{.steps = 1, .gamma = 0.9F};
+
 Minibatch sample_of(const ReplayBuffer& buffer, int batch_size, std::uint64_t seed,
-                    ReturnHorizon horizon = {}) {
+                    ReturnHorizon horizon = kOneStep) {
   Pcg64 rng(seed);
   Minibatch batch;
   buffer.sample(batch_size, horizon, rng, batch);
@@ -107,7 +110,7 @@ TEST(ReplayBuffer, SamplesReturnTheTransitionStoredInTheirSlot) {
     EXPECT_EQ(batch.next_states(b, 1), stored.next_state[1]);
     EXPECT_EQ(batch.actions[row], stored.action);
     EXPECT_EQ(batch.rewards[row], static_cast<float>(stored.reward));
-    EXPECT_EQ(batch.discounts[row], stored.terminated ? 0.0F : ReturnHorizon{}.gamma);
+    EXPECT_EQ(batch.discounts[row], stored.terminated ? 0.0F : kOneStep.gamma);
     EXPECT_EQ(batch.last_slots[row], slot);
     for (int member = 0; member < 3; ++member) {
       EXPECT_EQ(batch.masks(b, member), buffer.mask(slot)[static_cast<std::size_t>(member)]);
@@ -424,7 +427,7 @@ TEST(ReplayBuffer, RejectsSamplingWhenEmpty) {
   const ReplayBuffer buffer(4, kObservationSize, 1, 1.0);
   Pcg64 rng(0);
   Minibatch batch;
-  EXPECT_THAT([&] { buffer.sample(2, {}, rng, batch); },
+  EXPECT_THAT([&] { buffer.sample(2, kOneStep, rng, batch); },
               ThrowsMessage<Error>(HasSubstr("empty replay buffer")));
 }
 

@@ -26,8 +26,8 @@ namespace hdrl {
 // up to `steps` transitions of the same episode, discounted by gamma, then a bootstrap from the
 // state they reach. One step is the one-step target of Eq. 4.
 struct ReturnHorizon {
-  int steps = 1;
-  float gamma = 0.99F;
+  int steps;
+  float gamma;
 };
 
 // Sample b starts at slot slots[b] with states.row(b) and actions[b]; its target is
