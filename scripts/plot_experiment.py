@@ -258,10 +258,11 @@ def panel_sizes(experiment):
 def plot_frontier(experiment, directory, path):
     """The furthest state reached so far against the episode: each seed thin, their mean thick.
     A run that ended (solved) keeps its frontier in the mean. Deep exploration is a frontier that
-    reaches the goal's line within few episodes."""
+    reaches the goal's line within few episodes. Groups without trials here are named below."""
     sizes = panel_sizes(experiment)
     fig, axes = plt.subplots(1, len(sizes), figsize=(5.5 * len(sizes), 4), squeeze=False)
     family = family_of(experiment)
+    without_trials = set()
     for n, ax in zip(sizes, axes[0]):
         longest = 1
         for group in (g for g in experiment["groups"] if size_of(g) == n):
@@ -269,6 +270,7 @@ def plot_frontier(experiment, directory, path):
             frontiers = [f for f in (frontier_of(trial / f"seed-{s}" / "episodes.csv")
                                      for s in group["seeds"]) if f]
             if not frontiers:
+                without_trials.add(label(group, experiment))
                 continue
             episodes = max(len(f) for f in frontiers)
             longest = max(longest, episodes)
@@ -288,6 +290,11 @@ def plot_frontier(experiment, directory, path):
         ax.set_xlim(1, longest)
         ax.set_title(f"{family}-{n}")
         ax.set_ylabel("furthest state reached so far")
+    if without_trials:
+        # A group merged from an earlier aggregate has no episodes here: say so on the figure,
+        # so that a missing line is never read as a result.
+        fig.supxlabel("not drawn, their trials are not in this directory: "
+                      + ", ".join(sorted(without_trials)), fontsize=8)
     finish(fig, axes[0], "episode", experiment, path)
 
 
