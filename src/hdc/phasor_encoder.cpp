@@ -21,10 +21,10 @@ PhasorEncoder::PhasorEncoder(int input_size, int dim, bool bias_phase,
   const bool one_for_all = obs_scale.size() == 1;
   if (!obs_scale.empty() && !one_for_all &&
       obs_scale.size() != static_cast<std::size_t>(input_size)) {
-    throw Error(fmt::format(
-        "obs_scale has {} values but the observation has {} (give one value for every entry, or "
-        "one per entry)",
-        obs_scale.size(), input_size));
+    throw Error(
+        fmt::format("obs_scale has {} values but the observation has {} (give one value for all "
+                    "its entries, or one per entry)",
+                    obs_scale.size(), input_size));
   }
   for (int j = 0; j < input_size; ++j) {
     const double scale = obs_scale.empty() ? 1.0
