@@ -191,6 +191,27 @@ TEST_F(DocTables, FirstReachReadsGreedyEvaluationsWhenAsked) {
   EXPECT_EQ(cells_of(lines[2])[4], "130 (5000)");
 }
 
+TEST_F(DocTables, FurthestStatesGiveEachTrialItsDeepestStateWhenFirstReachedAndTheShallowLateOnes) {
+  // Episodes reach states 1, 4, 2, 4, 1, 2 of a DeepSea-5 (columns 0-4).
+  std::string csv = "episode,return,length,total_steps,wall_seconds,furthest_state\n";
+  const std::vector<int> states{1, 4, 2, 4, 1, 2};
+  for (std::size_t e = 0; e < states.size(); ++e) {
+    csv += fmt::format("{},0,5,{},0.1,{}\n", e + 1, 5 * (e + 1), states[e]);
+  }
+  write_trial_file("default/bdqn/DeepSea-5", 7, "episodes.csv", csv);
+  const auto lines = table("furthest_states.py", "--last 4 --shallow 1");
+  ASSERT_EQ(lines.size(), 3U);
+  EXPECT_THAT(lines[0], HasSubstr("of the last 4, at most state 1"));
+  const auto cells = cells_of(lines[2]);
+  ASSERT_EQ(cells.size(), 9U);
+  EXPECT_EQ(cells[3], "7");
+  EXPECT_EQ(cells[4], "6");       // episodes
+  EXPECT_EQ(cells[5], "4");       // the deepest state
+  EXPECT_EQ(cells[6], "2");       // first reached at episode 2
+  EXPECT_EQ(cells[7], "2");       // by two episodes
+  EXPECT_EQ(cells[8], "1 of 4");  // of 2, 4, 1, 2 only the 1
+}
+
 TEST_F(DocTables, ScriptsNameWhatIsMissingAndFail) {
   fs::create_directories(dir_ / "experiment");
   const auto usage = script("experiment_table.py", "--by-size");
@@ -202,6 +223,11 @@ TEST_F(DocTables, ScriptsNameWhatIsMissingAndFail) {
   const auto reach = script("first_reach.py", "--threshold CartPole-v1");
   EXPECT_NE(reach.exit_code, 0);
   EXPECT_THAT(reach.output, HasSubstr("--threshold 'CartPole-v1' is not ENV=VALUE"));
+  write_trial_file("default/bqhd/CartPole-v1", 0, "episodes.csv",
+                   "episode,return,length,total_steps,wall_seconds\n1,9,9,9,0.1\n");
+  const auto depth = script("furthest_states.py", "");
+  EXPECT_NE(depth.exit_code, 0);
+  EXPECT_THAT(depth.output, HasSubstr("no furthest_state column"));
 }
 
 }  // namespace
