@@ -13,6 +13,8 @@ import argparse
 import csv
 from pathlib import Path
 
+from trial_files import trial_files
+
 
 def counts(episode_return, min_return):
     return episode_return > 0 if min_return is None else episode_return >= min_return
@@ -27,8 +29,7 @@ def main():
     args = parser.parse_args()
 
     groups = {}
-    for episodes_file in sorted((args.directory / "trials").glob("*/*/*/seed-*/episodes.csv")):
-        variant, algo, env, seed = episodes_file.parts[-5:-1]
+    for variant, algo, env, seed, episodes_file in trial_files(args.directory, "episodes.csv"):
         with episodes_file.open() as f:
             rows = [r for r in csv.DictReader(f) if int(r["episode"]) > args.after]
         if not rows:

@@ -20,6 +20,8 @@ import csv
 import statistics
 from pathlib import Path
 
+from trial_files import trial_files
+
 # hdrl's kAverageWindow (include/hdrl/run/moving_average.hpp): the paper's 20-episode average.
 AVERAGE_WINDOW = 20
 
@@ -77,8 +79,7 @@ def main():
         ("evaluations.csv", evaluation_points, "episodes") if args.evaluations
         else ("episodes.csv", training_points, "episode"))
     groups = {}
-    for results_file in sorted((args.directory / "trials").glob(f"*/*/*/seed-*/{name}")):
-        variant, algo, env, seed = results_file.parts[-5:-1]
+    for variant, algo, env, seed, results_file in trial_files(args.directory, name):
         if env not in thresholds:
             continue
         with results_file.open() as f:

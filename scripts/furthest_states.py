@@ -14,6 +14,8 @@ import argparse
 import csv
 from pathlib import Path
 
+from trial_files import trial_files
+
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -22,14 +24,13 @@ def main():
     parser.add_argument("--shallow", type=int, default=2)
     args = parser.parse_args()
 
-    episodes_files = sorted((args.directory / "trials").glob("*/*/*/seed-*/episodes.csv"))
-    if not episodes_files:
+    trials = list(trial_files(args.directory, "episodes.csv"))
+    if not trials:
         raise SystemExit(f"{args.directory}: no trials under trials/")
     print(f"| variant | algo | env | seed | episodes | furthest state | first reached at episode "
           f"| episodes that reached it | of the last {args.last}, at most state {args.shallow} |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-    for episodes_file in episodes_files:
-        variant, algo, env, seed = episodes_file.parts[-5:-1]
+    for variant, algo, env, seed, episodes_file in trials:
         with episodes_file.open() as f:
             rows = list(csv.DictReader(f))
         if not rows or "furthest_state" not in rows[0]:
