@@ -98,7 +98,8 @@ std::vector<ConfigKey> make_keys() {
       {"epsilon_min", &Config::epsilon_min, "epsilon-greedy: final exploration rate", Range{0, 1}},
       {"obs_scale", &Config::obs_scale,
        "HDC: scale of the observation before encoding (the encoder's bandwidth): one value per "
-       "entry, or one value for every entry; empty = none; the DQNs ignore it",
+       "entry, or one value for every entry, each >= 0 (0 leaves the entry out); empty = none; the "
+       "DQNs ignore it",
        std::monostate{}},
       {"hidden_sizes", &Config::hidden_sizes,
        "DQNs: widths of the hidden ReLU layers of each network, input to output", std::monostate{}},
@@ -491,9 +492,12 @@ void validate(const Config& config) {
       }
     }
   }
+  // A scale is a bandwidth: 0 leaves an entry out of the encoding, and a negative one would
+  // encode what its magnitude does, so it can only be a typing error.
   for (const double scale : config.obs_scale) {
     if (!std::isfinite(scale))
       throw Error("config key 'obs_scale' holds a value that is not finite");
+    if (scale < 0) throw Error(fmt::format("config key 'obs_scale' holds {}, below 0", scale));
   }
   for (const int width : config.hidden_sizes) {
     if (width < 1 || width > (1 << 16)) {

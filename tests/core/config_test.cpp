@@ -122,7 +122,8 @@ INSTANTIATE_TEST_SUITE_P(
                       OutOfRange{"resample=never", "'resample'"},
                       OutOfRange{"target_sync_unit=hours", "'target_sync_unit'"},
                       OutOfRange{"learning_starts_unit=hours", "'learning_starts_unit'"},
-                      OutOfRange{"obs_scale=1,nan", "'obs_scale'"}),
+                      OutOfRange{"obs_scale=1,nan", "'obs_scale'"},
+                      OutOfRange{"obs_scale=2,-1", "'obs_scale' holds -1, below 0"}),
     [](const ::testing::TestParamInfo<OutOfRange>& range) {
       return testing::camel_case(range.param.assignment);
     });
