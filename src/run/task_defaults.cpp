@@ -164,9 +164,15 @@ const TaskDefault kDeepSeaEnsembleSize{
 // that reward is worth discounted over the 100-odd steps of a descent, keeps every sub-model
 // flying its prior's policy, which touches down less often than random actions do.
 const TaskDefault kTouchdownScale{
-    "obs_scale=2",
-    "with the prior below, BQHD's mean over episodes 301-400 was 33 on the tuning seeds and 19 "
-    "held out, against 4.2 and 4.6 with raw observations and a prior of 5; 3 gave 21 "
+    "obs_scale=1.5",
+    "with the prior below, a bandwidth of 2 gave BQHD's mean over episodes 301-400 33 on the "
+    "tuning seeds and 19 held out with one-step targets, against 4.2 and 4.6 with raw "
+    "observations and a prior of 5; with the targets and the step below, 1.5 gave 52 and 41, "
+    "against 2's 51 and 37 (docs/REPRODUCTION.md, tuning log)",
+    kBqhd};
+const TaskDefault kTouchdownStep{
+    "learning_rate=0.035",
+    "chosen with the bandwidth above; either alone did worse on the tuning seeds (46 and 49) "
     "(docs/REPRODUCTION.md, tuning log)",
     kBqhd};
 const TaskDefault kTouchdownPrior{
@@ -197,7 +203,8 @@ const std::map<std::string_view, std::vector<TaskDefault>>& table() {
        {kChainScale, kChainBqhdScale, kChainStep, kChainWarmUp, kChainBqhdWarmUp,
         kChainBqhdWarmUpUnit, kChainBqhdDiscount, kChainBqhdNStep, kChainPrior}},
       {"DeepSea-N", {kDeepSeaScale, kDeepSeaStep, kDeepSeaPrior, kDeepSeaEnsembleSize}},
-      {"LunarLander-touchdown", {kTouchdownScale, kTouchdownPrior, kTouchdownNStep}},
+      {"LunarLander-touchdown",
+       {kTouchdownScale, kTouchdownStep, kTouchdownPrior, kTouchdownNStep}},
   };
   return defaults;
 }

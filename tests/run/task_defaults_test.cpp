@@ -57,14 +57,16 @@ TEST(TaskDefaults, GiveAcrobotSparsesBqhdHalfTheBandwidthAndTargetsOverThreeStep
   }
 }
 
-TEST(TaskDefaults, GiveLunarLanderTouchdownsBqhdTargetsOverTwentySteps) {
+TEST(TaskDefaults, GiveLunarLanderTouchdownsBqhdTargetsOverTwentyStepsAtASmallerStep) {
   Config bqhd = preset_for("bqhd");
   apply_task_defaults(bqhd, "LunarLander-touchdown", "bqhd");
   EXPECT_EQ(bqhd.n_step, 20);
-  EXPECT_EQ(bqhd.obs_scale, (std::vector<double>{2}));
+  EXPECT_EQ(bqhd.obs_scale, (std::vector<double>{1.5}));
+  EXPECT_EQ(bqhd.learning_rate, 0.035);
   Config bdqn = preset_for("bdqn");
   apply_task_defaults(bdqn, "LunarLander-touchdown", "bdqn");
   EXPECT_EQ(bdqn.n_step, 1);
+  EXPECT_EQ(bdqn.learning_rate, preset_for("bdqn").learning_rate);
 }
 
 TEST(TaskDefaults, HoldForEveryLengthOfTheChain) {
